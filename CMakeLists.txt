@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.25)
+project(convoy_dds VERSION 0.1.0 LANGUAGES CXX)
+
+# Decentralised linear convoying of autonomous surface vessels over DDS.
+# Layers: common/ and the pure libraries under sim_server/ and agents/ never include a
+# middleware header; DDS adapters and executables sit on top of them.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(CONVOY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CONVOY_WERROR "Treat warnings in project code as errors" ON)
+
+if(CONVOY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Project code builds clean with these; generated code (fastddsgen, protoc) is exempt.
+function(convoy_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                           -Wno-sign-conversion)
+  if(CONVOY_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(Protobuf 3.21 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(fmt REQUIRED)
+
+enable_testing()
+include(GoogleTest)
+
+# Registers a googletest executable built from one source file.
+function(convoy_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  convoy_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+add_subdirectory(common)
+add_subdirectory(idl)
+add_subdirectory(sim_server)
+add_subdirectory(agents)
+add_subdirectory(tests)

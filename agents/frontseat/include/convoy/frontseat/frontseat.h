@@ -1,0 +1,85 @@
+#pragma once
+// The frontseat chain between the helm and the thrusters, with the semantics of the paper's
+// pMarinePID + im300 (convoy-facts section 7):
+//
+//   rudder  = PID_heading(wrap180(desired - current heading)), clipped to +-max_rudder_deg
+//   thrust  = speed x speed_factor                       (SpeedMode::kSpeedFactor), or
+//             last thrust + PID_speed(desired - current)  (SpeedMode::kIncrementalPid)
+//             clipped to [0, max_thrust_pct]
+//   mix     = rudder / full_mix_rudder_deg, clipped to [-1, 1]
+//   zeta_LR = mixer of Eq. 10
+//
+// Zero thrust (and so zero rudder) when the desired speed is below min_speed_mps, and when the
+// helm's or the navigation's last input is older than stale_timeout_s or has never arrived.
+// All times are sim seconds supplied by the caller; the incremental speed gains act per call,
+// as in MOOS, so call update() at the configured control period.
+
+#include "convoy/frontseat/scalar_pid.h"
+#include "convoy/frontseat/thrust_mixer.h"
+
+namespace convoy::frontseat {
+
+enum class SpeedMode { kIncrementalPid, kSpeedFactor };
+
+struct FrontseatParams {
+  // M300 gains from the authors' missions.
+  PidGains heading_pid{.kp = 0.9, .ki = 0.3, .kd = 0.6, .integral_limit = 0.3,
+                       .output_limit = 100.0, .max_gap_s = 1.0};
+  PidGains speed_pid{.kp = 1.0, .ki = 0.0, .kd = 0.0, .integral_limit = 0.07,
+                     .output_limit = 100.0, .max_gap_s = 1.0};
+  SpeedMode speed_mode = SpeedMode::kIncrementalPid;
+  double speed_factor_pct_per_mps = 20.0;  ///< only for kSpeedFactor
+  double max_rudder_deg = 100.0;           ///< pMarinePID's rudder clip
+  double full_mix_rudder_deg = 30.0;       ///< im300: this rudder gives mix 1
+  double max_thrust_pct = 100.0;
+  double min_speed_mps = 0.001;            ///< desired speeds below this mean all stop
+  double stale_timeout_s = 2.0;
+  double control_period_s = 0.1;           ///< the rate update() is meant to be called at
+
+  /// Throws convoy::ConfigError naming frontseat.<field> and the value.
+  void validate() const;
+};
+
+/// Why the last update() produced zero thrust, if it did.
+enum class FrontseatStatus { kActive, kNoHelm, kNoNav, kStaleHelm, kStaleNav, kZeroSpeed };
+
+struct FrontseatOutput {
+  double thrust_pct = 0.0;  ///< zeta_d
+  double rudder_deg = 0.0;
+  double mix = 0.0;         ///< m in [-1, 1]
+  ThrusterPair thrusters;
+  FrontseatStatus status = FrontseatStatus::kNoHelm;
+};
+
+class Frontseat {
+ public:
+  explicit Frontseat(const FrontseatParams& params);  ///< validates params
+
+  void set_helm(double desired_heading_deg, double desired_speed_mps, double stamp_s);
+  void set_nav(double heading_deg, double speed_mps, double stamp_s);
+
+  /// One control step at now_s.
+  FrontseatOutput update(double now_s);
+
+  const FrontseatParams& params() const { return params_; }
+
+ private:
+  FrontseatOutput stop(FrontseatStatus status);
+
+  FrontseatParams params_;
+  ScalarPid heading_pid_;
+  ScalarPid speed_pid_;
+  bool have_helm_ = false;
+  bool have_nav_ = false;
+  double desired_heading_deg_ = 0.0;
+  double desired_speed_mps_ = 0.0;
+  double helm_stamp_s_ = 0.0;
+  double heading_deg_ = 0.0;
+  double speed_mps_ = 0.0;
+  double nav_stamp_s_ = 0.0;
+  double thrust_pct_ = 0.0;
+};
+
+const char* to_string(FrontseatStatus status);
+
+}  // namespace convoy::frontseat

@@ -1,0 +1,100 @@
+#include "convoy/frontseat/frontseat.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "convoy/common/angles.h"
+#include "convoy/common/validation.h"
+
+namespace convoy::frontseat {
+
+void FrontseatParams::validate() const {
+  heading_pid.validate("frontseat.heading_pid");
+  speed_pid.validate("frontseat.speed_pid");
+  require_non_negative("frontseat.speed_factor_pct_per_mps", speed_factor_pct_per_mps);
+  require_positive("frontseat.max_rudder_deg", max_rudder_deg);
+  require_positive("frontseat.full_mix_rudder_deg", full_mix_rudder_deg);
+  require_in_range("frontseat.max_thrust_pct", max_thrust_pct, 0.0, 100.0);
+  require_non_negative("frontseat.min_speed_mps", min_speed_mps);
+  require_positive("frontseat.stale_timeout_s", stale_timeout_s);
+  require_positive("frontseat.control_period_s", control_period_s);
+  if (control_period_s >= stale_timeout_s) {
+    fail_config("frontseat.control_period_s", control_period_s,
+                "must be shorter than frontseat.stale_timeout_s");
+  }
+}
+
+Frontseat::Frontseat(const FrontseatParams& params)
+    : params_(params), heading_pid_(params.heading_pid), speed_pid_(params.speed_pid) {
+  params_.validate();
+}
+
+void Frontseat::set_helm(double desired_heading_deg, double desired_speed_mps, double stamp_s) {
+  if (!std::isfinite(desired_heading_deg) || !std::isfinite(desired_speed_mps) ||
+      !std::isfinite(stamp_s)) {
+    return;  // never act on garbage; the previous input goes stale instead
+  }
+  have_helm_ = true;
+  desired_heading_deg_ = desired_heading_deg;
+  desired_speed_mps_ = desired_speed_mps;
+  helm_stamp_s_ = stamp_s;
+}
+
+void Frontseat::set_nav(double heading_deg, double speed_mps, double stamp_s) {
+  if (!std::isfinite(heading_deg) || !std::isfinite(speed_mps) || !std::isfinite(stamp_s)) return;
+  have_nav_ = true;
+  heading_deg_ = heading_deg;
+  speed_mps_ = speed_mps;
+  nav_stamp_s_ = stamp_s;
+}
+
+FrontseatOutput Frontseat::stop(FrontseatStatus status) {
+  thrust_pct_ = 0.0;
+  heading_pid_.reset();
+  speed_pid_.reset();
+  FrontseatOutput out;
+  out.status = status;
+  return out;
+}
+
+FrontseatOutput Frontseat::update(double now_s) {
+  if (!have_helm_) return stop(FrontseatStatus::kNoHelm);
+  if (!have_nav_) return stop(FrontseatStatus::kNoNav);
+  if (now_s - helm_stamp_s_ > params_.stale_timeout_s) return stop(FrontseatStatus::kStaleHelm);
+  if (now_s - nav_stamp_s_ > params_.stale_timeout_s) return stop(FrontseatStatus::kStaleNav);
+  if (desired_speed_mps_ < params_.min_speed_mps) return stop(FrontseatStatus::kZeroSpeed);
+
+  double thrust = 0.0;
+  if (params_.speed_mode == SpeedMode::kSpeedFactor) {
+    thrust = desired_speed_mps_ * params_.speed_factor_pct_per_mps;
+  } else {
+    thrust = thrust_pct_ + speed_pid_.run(desired_speed_mps_ - speed_mps_, now_s);
+  }
+  thrust_pct_ = std::clamp(thrust, 0.0, params_.max_thrust_pct);
+
+  FrontseatOutput out;
+  out.status = FrontseatStatus::kActive;
+  out.thrust_pct = thrust_pct_;
+  if (thrust_pct_ > 0.0) {
+    const double error = wrap_deg_180(desired_heading_deg_ - heading_deg_);
+    out.rudder_deg = std::clamp(heading_pid_.run(error, now_s), -params_.max_rudder_deg,
+                                params_.max_rudder_deg);
+    out.mix = std::clamp(out.rudder_deg / params_.full_mix_rudder_deg, -1.0, 1.0);
+  }
+  out.thrusters = mix_thrust(out.thrust_pct, out.mix);
+  return out;
+}
+
+const char* to_string(FrontseatStatus status) {
+  switch (status) {
+    case FrontseatStatus::kActive: return "active";
+    case FrontseatStatus::kNoHelm: return "no_helm";
+    case FrontseatStatus::kNoNav: return "no_nav";
+    case FrontseatStatus::kStaleHelm: return "stale_helm";
+    case FrontseatStatus::kStaleNav: return "stale_nav";
+    case FrontseatStatus::kZeroSpeed: return "zero_speed";
+  }
+  return "unknown";
+}
+
+}  // namespace convoy::frontseat

@@ -1,0 +1,24 @@
+# Pure hull physics (no middleware): the Heron M300 model, environment, many-hull stepping.
+add_library(convoy_hull
+  hull/src/thrust_model.cpp
+  hull/src/heron_params.cpp
+  hull/src/environment.cpp
+  hull/src/heron_hull.cpp
+  hull/src/hull_fleet.cpp)
+target_include_directories(convoy_hull PUBLIC hull/include)
+target_link_libraries(convoy_hull PUBLIC convoy_common Eigen3::Eigen)
+convoy_warnings(convoy_hull)
+
+add_executable(hull_step_bench bench/hull_step_bench.cpp)
+target_link_libraries(hull_step_bench PRIVATE convoy_hull benchmark::benchmark)
+convoy_warnings(hull_step_bench)
+
+add_executable(hull_report tools/hull_report.cpp)
+target_link_libraries(hull_report PRIVATE convoy_maneuvers CLI11::CLI11 fmt::fmt)
+convoy_warnings(hull_report)
+
+# Standard manoeuvres (surge step, turning circle, heading step) for the hull report.
+add_library(convoy_maneuvers report/src/maneuvers.cpp)
+target_include_directories(convoy_maneuvers PUBLIC report/include)
+target_link_libraries(convoy_maneuvers PUBLIC convoy_hull convoy_frontseat)
+convoy_warnings(convoy_maneuvers)

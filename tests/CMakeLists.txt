@@ -1,0 +1,23 @@
+# One googletest executable per unit; each asserts values, not just that code runs.
+convoy_test(test_angles common/test_angles.cpp convoy_common)
+convoy_test(test_validation common/test_validation.cpp convoy_common)
+convoy_test(test_seeded_rng common/test_seeded_rng.cpp convoy_common)
+
+convoy_test(test_thrust_model hull/test_thrust_model.cpp convoy_hull)
+convoy_test(test_heron_params hull/test_heron_params.cpp convoy_hull)
+convoy_test(test_environment hull/test_environment.cpp convoy_hull)
+convoy_test(test_heron_hull hull/test_heron_hull.cpp convoy_hull)
+convoy_test(test_hull_fleet hull/test_hull_fleet.cpp convoy_hull)
+convoy_test(test_maneuvers hull/test_maneuvers.cpp convoy_maneuvers)
+
+convoy_test(test_scalar_pid frontseat/test_scalar_pid.cpp convoy_frontseat)
+convoy_test(test_thrust_mixer frontseat/test_thrust_mixer.cpp convoy_frontseat)
+convoy_test(test_frontseat frontseat/test_frontseat.cpp convoy_frontseat)
+
+convoy_test(test_idl_roundtrip idl/test_idl_roundtrip.cpp convoy_idl)
+convoy_test(test_proto_roundtrip idl/test_proto_roundtrip.cpp convoy_proto)
+
+# The demo's executable must run from a fresh build and report a top speed in [1.7, 2.0] m/s.
+add_test(NAME hull_report_runs
+         COMMAND hull_report --out ${CMAKE_BINARY_DIR}/test-out/hull_report --check)
+set_tests_properties(hull_report_runs PROPERTIES LABELS integration)

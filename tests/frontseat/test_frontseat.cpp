@@ -1,0 +1,165 @@
+#include "convoy/frontseat/frontseat.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "convoy/common/validation.h"
+
+namespace convoy::frontseat {
+namespace {
+
+FrontseatParams factor_mode() {
+  FrontseatParams p;
+  p.speed_mode = SpeedMode::kSpeedFactor;
+  p.speed_factor_pct_per_mps = 40.0;
+  return p;
+}
+
+TEST(Frontseat, AngleWrapAt359And1) {
+  Frontseat fs(factor_mode());
+  fs.set_nav(359.0, 1.0, 0.0);
+  fs.set_helm(1.0, 1.0, 0.0);
+  FrontseatOutput out = fs.update(0.0);
+  EXPECT_DOUBLE_EQ(out.rudder_deg, 0.9 * 2.0);  // +2 deg, not -358
+  EXPECT_GT(out.thrusters.left_pct, out.thrusters.right_pct);  // turn to starboard
+
+  Frontseat fs2(factor_mode());
+  fs2.set_nav(1.0, 1.0, 0.0);
+  fs2.set_helm(359.0, 1.0, 0.0);
+  out = fs2.update(0.0);
+  EXPECT_DOUBLE_EQ(out.rudder_deg, -0.9 * 2.0);
+  EXPECT_LT(out.thrusters.left_pct, out.thrusters.right_pct);
+}
+
+TEST(Frontseat, AngleWrapAtPlusMinus180) {
+  Frontseat fs(factor_mode());
+  fs.set_nav(0.0, 1.0, 0.0);
+  fs.set_helm(180.0, 1.0, 0.0);
+  EXPECT_DOUBLE_EQ(fs.update(0.0).rudder_deg, 100.0);  // (-180, 180]: +180, then the clip
+  Frontseat fs2(factor_mode());
+  fs2.set_nav(90.0, 1.0, 0.0);
+  fs2.set_helm(-90.0, 1.0, 0.0);  // -90 - 90 = -180 -> +180
+  EXPECT_DOUBLE_EQ(fs2.update(0.0).rudder_deg, 100.0);
+}
+
+TEST(Frontseat, MixIsRudderOverFullMixRudder) {
+  Frontseat fs(factor_mode());
+  fs.set_nav(0.0, 1.0, 0.0);
+  fs.set_helm(10.0, 1.5, 0.0);
+  const FrontseatOutput out = fs.update(0.0);
+  EXPECT_DOUBLE_EQ(out.thrust_pct, 60.0);
+  EXPECT_DOUBLE_EQ(out.mix, 9.0 / 30.0);
+  EXPECT_DOUBLE_EQ(out.thrusters.left_pct, 60.0 + 0.5 * 60.0 * 0.3);
+  EXPECT_DOUBLE_EQ(out.thrusters.right_pct, 60.0 - 0.5 * 60.0 * 0.3);
+}
+
+TEST(Frontseat, HeadingIntegralIsLimited) {
+  Frontseat fs(factor_mode());
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 0.1 * i;
+    fs.set_nav(0.0, 1.0, t);
+    fs.set_helm(20.0, 1.0, t);
+    fs.update(t);
+  }
+  // kp*e + kd*0 + I with I clamped to the 0.3 limit.
+  fs.set_nav(0.0, 1.0, 20.1);
+  fs.set_helm(20.0, 1.0, 20.1);
+  EXPECT_NEAR(fs.update(20.1).rudder_deg, 0.9 * 20.0 + 0.3, 1e-12);
+}
+
+TEST(Frontseat, IncrementalSpeedPidAddsToLastThrust) {
+  Frontseat fs(FrontseatParams{});  // M300 default: incremental, kp 1.0 per call
+  fs.set_nav(0.0, 0.2, 0.0);
+  fs.set_helm(0.0, 1.2, 0.0);
+  EXPECT_DOUBLE_EQ(fs.update(0.0).thrust_pct, 1.0);
+  EXPECT_DOUBLE_EQ(fs.update(0.1).thrust_pct, 2.0);
+  fs.set_nav(0.0, 1.7, 0.2);
+  EXPECT_DOUBLE_EQ(fs.update(0.2).thrust_pct, 1.5);
+  fs.set_nav(0.0, 5.0, 0.3);
+  EXPECT_DOUBLE_EQ(fs.update(0.3).thrust_pct, 0.0);  // never below zero
+}
+
+TEST(Frontseat, ZeroDesiredSpeedGivesZeroThrustAndRudder) {
+  Frontseat fs(factor_mode());
+  fs.set_nav(0.0, 1.0, 0.0);
+  fs.set_helm(90.0, 0.0, 0.0);
+  const FrontseatOutput out = fs.update(0.0);
+  EXPECT_EQ(out.status, FrontseatStatus::kZeroSpeed);
+  EXPECT_EQ(out.thrust_pct, 0.0);
+  EXPECT_EQ(out.rudder_deg, 0.0);
+  EXPECT_EQ(out.thrusters.left_pct, 0.0);
+  EXPECT_EQ(out.thrusters.right_pct, 0.0);
+}
+
+TEST(Frontseat, StaleOrMissingInputGivesZeroThrust) {
+  Frontseat fs(factor_mode());
+  EXPECT_EQ(fs.update(0.0).status, FrontseatStatus::kNoHelm);
+  fs.set_helm(0.0, 1.0, 0.0);
+  EXPECT_EQ(fs.update(0.0).status, FrontseatStatus::kNoNav);
+  fs.set_nav(0.0, 1.0, 0.0);
+  EXPECT_EQ(fs.update(1.9).status, FrontseatStatus::kActive);
+  EXPECT_GT(fs.update(2.0).thrust_pct, 0.0);  // exactly 2 s old is still fresh
+  fs.set_nav(0.0, 1.0, 2.5);
+  FrontseatOutput out = fs.update(2.5);       // helm now 2.5 s old
+  EXPECT_EQ(out.status, FrontseatStatus::kStaleHelm);
+  EXPECT_EQ(out.thrusters.left_pct, 0.0);
+  EXPECT_EQ(out.thrusters.right_pct, 0.0);
+  fs.set_helm(0.0, 1.0, 3.0);
+  out = fs.update(4.6);                       // nav now 2.1 s old
+  EXPECT_EQ(out.status, FrontseatStatus::kStaleNav);
+  EXPECT_EQ(out.thrust_pct, 0.0);
+}
+
+TEST(Frontseat, NonFiniteInputsAreIgnored) {
+  Frontseat fs(factor_mode());
+  fs.set_helm(NAN, 1.0, 0.0);
+  fs.set_nav(0.0, INFINITY, 0.0);
+  EXPECT_EQ(fs.update(0.0).status, FrontseatStatus::kNoHelm);
+}
+
+TEST(FrontseatParams, BadValuesThrowNamingKey) {
+  const auto msg = [](FrontseatParams p) {
+    try {
+      p.validate();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no throw");
+  };
+  FrontseatParams p;
+  EXPECT_EQ(msg(p), "no throw");
+  p.heading_pid.kp = -1.0;
+  EXPECT_EQ(msg(p), "frontseat.heading_pid.kp = -1: must be >= 0");
+  p = {};
+  p.speed_pid.integral_limit = NAN;
+  EXPECT_EQ(msg(p), "frontseat.speed_pid.integral_limit = nan: must be a finite number");
+  p = {};
+  p.speed_factor_pct_per_mps = -1.0;
+  EXPECT_EQ(msg(p), "frontseat.speed_factor_pct_per_mps = -1: must be >= 0");
+  p = {};
+  p.max_rudder_deg = 0.0;
+  EXPECT_EQ(msg(p), "frontseat.max_rudder_deg = 0: must be > 0");
+  p = {};
+  p.full_mix_rudder_deg = -30.0;
+  EXPECT_EQ(msg(p), "frontseat.full_mix_rudder_deg = -30: must be > 0");
+  p = {};
+  p.max_thrust_pct = 120.0;
+  EXPECT_EQ(msg(p), "frontseat.max_thrust_pct = 120: must be in [0, 100]");
+  p = {};
+  p.min_speed_mps = -0.1;
+  EXPECT_EQ(msg(p), "frontseat.min_speed_mps = -0.1: must be >= 0");
+  p = {};
+  p.stale_timeout_s = 0.0;
+  EXPECT_EQ(msg(p), "frontseat.stale_timeout_s = 0: must be > 0");
+  p = {};
+  p.control_period_s = 3.0;
+  EXPECT_EQ(msg(p), "frontseat.control_period_s = 3: must be shorter than frontseat.stale_timeout_s");
+  p = {};
+  p.control_period_s = NAN;
+  EXPECT_EQ(msg(p), "frontseat.control_period_s = nan: must be a finite number");
+}
+
+}  // namespace
+}  // namespace convoy::frontseat
