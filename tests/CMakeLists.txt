@@ -21,3 +21,12 @@ convoy_test(test_proto_roundtrip idl/test_proto_roundtrip.cpp convoy_proto)
 add_test(NAME hull_report_runs
          COMMAND hull_report --out ${CMAKE_BINARY_DIR}/test-out/hull_report --check)
 set_tests_properties(hull_report_runs PROPERTIES LABELS integration)
+
+# The code follows .clang-format (skipped when clang-format is not installed).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME clang_format_check
+           COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format ${CLANG_FORMAT}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(clang_format_check PROPERTIES LABELS lint)
+endif()

@@ -21,8 +21,9 @@ using convoy::report::Sample;
 
 void write_csv(const std::filesystem::path& path, const std::vector<Sample>& rows) {
   auto out = fmt::output_file(path.string());
-  out.print("t_s,x_m,y_m,heading_deg,u_mps,v_mps,r_degps,zeta_left_pct,zeta_right_pct,"
-            "desired_heading_deg\n");
+  out.print(
+      "t_s,x_m,y_m,heading_deg,u_mps,v_mps,r_degps,zeta_left_pct,zeta_right_pct,"
+      "desired_heading_deg\n");
   for (const Sample& s : rows) {
     out.print("{:.3f},{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},{:.4f},{:.3f},{:.3f},{:.1f}\n", s.t_s,
               s.x_m, s.y_m, s.heading_deg, s.u_mps, s.v_mps, s.r_degps, s.zeta_left_pct,
@@ -69,8 +70,8 @@ int main(int argc, char** argv) {
 
     const auto surge = convoy::report::surge_step(hull, 100.0, dt_s, 60.0);
     const auto turn = convoy::report::turning_circle(hull, turn_thrust_pct, turn_mix, dt_s, 180.0);
-    const auto step =
-        convoy::report::heading_step(hull, fs_params, cruise_speed_mps, 90.0, 2.0, dt_s, 60.0, 60.0);
+    const auto step = convoy::report::heading_step(hull, fs_params, cruise_speed_mps, 90.0, 2.0,
+                                                   dt_s, 60.0, 60.0);
 
     std::filesystem::create_directories(out_dir);
     const std::filesystem::path dir(out_dir);

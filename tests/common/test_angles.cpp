@@ -37,10 +37,10 @@ TEST(WrapRadPi, EdgeTable) {
 }
 
 TEST(BearingDeg, CompassConvention) {
-  EXPECT_DOUBLE_EQ(bearing_deg(0.0, 1.0), 0.0);    // north
-  EXPECT_DOUBLE_EQ(bearing_deg(1.0, 0.0), 90.0);   // east
-  EXPECT_DOUBLE_EQ(bearing_deg(0.0, -1.0), 180.0); // south
-  EXPECT_DOUBLE_EQ(bearing_deg(-1.0, 0.0), 270.0); // west
+  EXPECT_DOUBLE_EQ(bearing_deg(0.0, 1.0), 0.0);     // north
+  EXPECT_DOUBLE_EQ(bearing_deg(1.0, 0.0), 90.0);    // east
+  EXPECT_DOUBLE_EQ(bearing_deg(0.0, -1.0), 180.0);  // south
+  EXPECT_DOUBLE_EQ(bearing_deg(-1.0, 0.0), 270.0);  // west
   EXPECT_DOUBLE_EQ(bearing_deg(1.0, 1.0), 45.0);
   EXPECT_DOUBLE_EQ(bearing_deg(0.0, 0.0), 0.0);
 }

@@ -24,8 +24,7 @@ TEST(Validation, MessagesNameKeyValueAndRule) {
   EXPECT_EQ(message_of([] { require_non_negative("k", -INFINITY); }),
             "k = -inf: must be a finite number");
   EXPECT_EQ(message_of([] { require_non_negative("k", -0.5); }), "k = -0.5: must be >= 0");
-  EXPECT_EQ(message_of([] { require_in_range("k", 7.0, 0.0, 5.0); }),
-            "k = 7: must be in [0, 5]");
+  EXPECT_EQ(message_of([] { require_in_range("k", 7.0, 0.0, 5.0); }), "k = 7: must be in [0, 5]");
 }
 
 TEST(Validation, GoodValuesPass) {

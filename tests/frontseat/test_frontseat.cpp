@@ -22,7 +22,7 @@ TEST(Frontseat, AngleWrapAt359And1) {
   fs.set_nav(359.0, 1.0, 0.0);
   fs.set_helm(1.0, 1.0, 0.0);
   FrontseatOutput out = fs.update(0.0);
-  EXPECT_DOUBLE_EQ(out.rudder_deg, 0.9 * 2.0);  // +2 deg, not -358
+  EXPECT_DOUBLE_EQ(out.rudder_deg, 0.9 * 2.0);                 // +2 deg, not -358
   EXPECT_GT(out.thrusters.left_pct, out.thrusters.right_pct);  // turn to starboard
 
   Frontseat fs2(factor_mode());
@@ -102,12 +102,12 @@ TEST(Frontseat, StaleOrMissingInputGivesZeroThrust) {
   EXPECT_EQ(fs.update(1.9).status, FrontseatStatus::kActive);
   EXPECT_GT(fs.update(2.0).thrust_pct, 0.0);  // exactly 2 s old is still fresh
   fs.set_nav(0.0, 1.0, 2.5);
-  FrontseatOutput out = fs.update(2.5);       // helm now 2.5 s old
+  FrontseatOutput out = fs.update(2.5);  // helm now 2.5 s old
   EXPECT_EQ(out.status, FrontseatStatus::kStaleHelm);
   EXPECT_EQ(out.thrusters.left_pct, 0.0);
   EXPECT_EQ(out.thrusters.right_pct, 0.0);
   fs.set_helm(0.0, 1.0, 3.0);
-  out = fs.update(4.6);                       // nav now 2.1 s old
+  out = fs.update(4.6);  // nav now 2.1 s old
   EXPECT_EQ(out.status, FrontseatStatus::kStaleNav);
   EXPECT_EQ(out.thrust_pct, 0.0);
 }
@@ -155,7 +155,8 @@ TEST(FrontseatParams, BadValuesThrowNamingKey) {
   EXPECT_EQ(msg(p), "frontseat.stale_timeout_s = 0: must be > 0");
   p = {};
   p.control_period_s = 3.0;
-  EXPECT_EQ(msg(p), "frontseat.control_period_s = 3: must be shorter than frontseat.stale_timeout_s");
+  EXPECT_EQ(msg(p),
+            "frontseat.control_period_s = 3: must be shorter than frontseat.stale_timeout_s");
   p = {};
   p.control_period_s = NAN;
   EXPECT_EQ(msg(p), "frontseat.control_period_s = nan: must be a finite number");

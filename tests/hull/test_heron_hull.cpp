@@ -23,8 +23,9 @@ TEST(HeronHull, SteadySurgeIsTheRootOfThrustEqualsDrag) {
   const HeronHull hull(p);
   for (double zeta : {30.0, 68.0, 100.0}) {
     // Closed form, independent of the model code: 2 F(zeta) = bl u + bq u^2.
-    const double f = std::min(p.thrust_force_limit_n, p.thrust_fwd_lin_n_per_pct * zeta +
-                                                          p.thrust_fwd_quad_n_per_pct2 * zeta * zeta);
+    const double f =
+        std::min(p.thrust_force_limit_n,
+                 p.thrust_fwd_lin_n_per_pct * zeta + p.thrust_fwd_quad_n_per_pct2 * zeta * zeta);
     const double bl = p.damping_surge_lin_n_s_per_m, bq = p.damping_surge_quad_n_s2_per_m2;
     const double expected = (-bl + std::sqrt(bl * bl + 8.0 * bq * f)) / (2.0 * bq);
     EXPECT_NEAR(hull.steady_surge_speed_mps(zeta), expected, 1e-12);
@@ -141,10 +142,10 @@ TEST(HeronHull, WindPushesDownwindAndTheBowFallsOff) {
   const HeronHull hull{HeronParams{}};
   EnvironmentSample env;
   env.wind_east_mps = 6.0;  // from the west
-  HullState s;  // heading north, beam-on to the wind
+  HullState s;              // heading north, beam-on to the wind
   s = run(hull, s, {0.0, 0.0}, 20.0, 0.02, env);
-  EXPECT_GT(s.x_m, 0.5);        // drifted east
-  EXPECT_GT(s.r_radps, 0.0);    // centre of pressure ahead: bow falls off downwind (to east)
+  EXPECT_GT(s.x_m, 0.5);      // drifted east
+  EXPECT_GT(s.r_radps, 0.0);  // centre of pressure ahead: bow falls off downwind (to east)
 }
 
 TEST(HeronHull, CommandsAreClampedAndNonFiniteIsZero) {

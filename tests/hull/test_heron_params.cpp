@@ -18,7 +18,9 @@ struct Case {
   std::string value;
 };
 
-TEST(HeronParams, DefaultsAreValid) { EXPECT_NO_THROW(HeronParams{}.validate()); }
+TEST(HeronParams, DefaultsAreValid) {
+  EXPECT_NO_THROW(HeronParams{}.validate());
+}
 
 TEST(HeronParams, EveryBadFieldThrowsNamingKeyAndValue) {
   const std::vector<Case> cases = {

@@ -77,8 +77,8 @@ FrontseatOutput Frontseat::update(double now_s) {
   out.thrust_pct = thrust_pct_;
   if (thrust_pct_ > 0.0) {
     const double error = wrap_deg_180(desired_heading_deg_ - heading_deg_);
-    out.rudder_deg = std::clamp(heading_pid_.run(error, now_s), -params_.max_rudder_deg,
-                                params_.max_rudder_deg);
+    out.rudder_deg =
+        std::clamp(heading_pid_.run(error, now_s), -params_.max_rudder_deg, params_.max_rudder_deg);
     out.mix = std::clamp(out.rudder_deg / params_.full_mix_rudder_deg, -1.0, 1.0);
   }
   out.thrusters = mix_thrust(out.thrust_pct, out.mix);

@@ -18,7 +18,9 @@ void PidGains::validate(const char* prefix) const {
   require_positive(p + ".max_gap_s", max_gap_s);
 }
 
-ScalarPid::ScalarPid(const PidGains& gains) : gains_(gains) { gains_.validate("pid"); }
+ScalarPid::ScalarPid(const PidGains& gains) : gains_(gains) {
+  gains_.validate("pid");
+}
 
 void ScalarPid::reset() {
   started_ = false;

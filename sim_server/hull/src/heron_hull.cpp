@@ -83,8 +83,8 @@ StateVector HeronHull::derivative(const HullState& s, const ThrusterCommand& com
       (p.damping_surge_lin_n_s_per_m + p.damping_surge_quad_n_s2_per_m2 * std::abs(u)) * u,
       (p.damping_sway_lin_n_s_per_m + p.damping_sway_quad_n_s2_per_m2 * std::abs(v)) * v,
       (p.damping_yaw_lin_n_m_s_per_rad + p.damping_yaw_quad_n_m_s2_per_rad2 * std::abs(r)) * r);
-  const Eigen::Vector3d accel = (tau - coriolis - damping).cwiseQuotient(
-      Eigen::Vector3d(m1, m2, p.inertia_yaw_kg_m2));
+  const Eigen::Vector3d accel =
+      (tau - coriolis - damping).cwiseQuotient(Eigen::Vector3d(m1, m2, p.inertia_yaw_kg_m2));
 
   const ThrusterCommand cmd = clamp_command(command);
   StateVector d;

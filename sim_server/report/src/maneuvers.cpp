@@ -30,8 +30,7 @@ int step_count(double duration_s, double dt_s) {
 
 }  // namespace
 
-SurgeStep surge_step(const hull::HeronHull& hull, double zeta_pct, double dt_s,
-                     double duration_s) {
+SurgeStep surge_step(const hull::HeronHull& hull, double zeta_pct, double dt_s, double duration_s) {
   SurgeStep out;
   hull::HullState s;
   const int steps = step_count(duration_s, dt_s);

@@ -9,8 +9,12 @@ namespace convoy {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
-constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
-constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+constexpr double deg_to_rad(double deg) {
+  return deg * kPi / 180.0;
+}
+constexpr double rad_to_deg(double rad) {
+  return rad * 180.0 / kPi;
+}
 
 /// Wraps an angle in degrees to (-180, 180]. Non-finite input is returned unchanged.
 double wrap_deg_180(double angle_deg);

@@ -23,18 +23,26 @@ enum class SpeedMode { kIncrementalPid, kSpeedFactor };
 
 struct FrontseatParams {
   // M300 gains from the authors' missions.
-  PidGains heading_pid{.kp = 0.9, .ki = 0.3, .kd = 0.6, .integral_limit = 0.3,
-                       .output_limit = 100.0, .max_gap_s = 1.0};
-  PidGains speed_pid{.kp = 1.0, .ki = 0.0, .kd = 0.0, .integral_limit = 0.07,
-                     .output_limit = 100.0, .max_gap_s = 1.0};
+  PidGains heading_pid{.kp = 0.9,
+                       .ki = 0.3,
+                       .kd = 0.6,
+                       .integral_limit = 0.3,
+                       .output_limit = 100.0,
+                       .max_gap_s = 1.0};
+  PidGains speed_pid{.kp = 1.0,
+                     .ki = 0.0,
+                     .kd = 0.0,
+                     .integral_limit = 0.07,
+                     .output_limit = 100.0,
+                     .max_gap_s = 1.0};
   SpeedMode speed_mode = SpeedMode::kIncrementalPid;
   double speed_factor_pct_per_mps = 20.0;  ///< only for kSpeedFactor
   double max_rudder_deg = 100.0;           ///< pMarinePID's rudder clip
   double full_mix_rudder_deg = 30.0;       ///< im300: this rudder gives mix 1
   double max_thrust_pct = 100.0;
-  double min_speed_mps = 0.001;            ///< desired speeds below this mean all stop
+  double min_speed_mps = 0.001;  ///< desired speeds below this mean all stop
   double stale_timeout_s = 2.0;
-  double control_period_s = 0.1;           ///< the rate update() is meant to be called at
+  double control_period_s = 0.1;  ///< the rate update() is meant to be called at
 
   /// Throws convoy::ConfigError naming frontseat.<field> and the value.
   void validate() const;
@@ -46,7 +54,7 @@ enum class FrontseatStatus { kActive, kNoHelm, kNoNav, kStaleHelm, kStaleNav, kZ
 struct FrontseatOutput {
   double thrust_pct = 0.0;  ///< zeta_d
   double rudder_deg = 0.0;
-  double mix = 0.0;         ///< m in [-1, 1]
+  double mix = 0.0;  ///< m in [-1, 1]
   ThrusterPair thrusters;
   FrontseatStatus status = FrontseatStatus::kNoHelm;
 };

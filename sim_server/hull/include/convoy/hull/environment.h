@@ -15,11 +15,11 @@ namespace convoy::hull {
 struct EnvironmentParams {
   double current_east_mps = 0.0;
   double current_north_mps = 0.0;
-  double wind_mean_speed_mps = 0.0;      ///< 0 turns wind (and gusts) off
-  double wind_from_deg = 0.0;            ///< compass direction the wind blows from
-  double gust_speed_std_mps = 0.0;       ///< stationary std dev of the speed gust process
-  double gust_direction_std_deg = 0.0;   ///< stationary std dev of the direction process
-  double gust_time_constant_s = 5.0;     ///< correlation time of both gust processes
+  double wind_mean_speed_mps = 0.0;     ///< 0 turns wind (and gusts) off
+  double wind_from_deg = 0.0;           ///< compass direction the wind blows from
+  double gust_speed_std_mps = 0.0;      ///< stationary std dev of the speed gust process
+  double gust_direction_std_deg = 0.0;  ///< stationary std dev of the direction process
+  double gust_time_constant_s = 5.0;    ///< correlation time of both gust processes
   double air_density_kg_m3 = 1.225;
   std::uint64_t seed = 1;
 
@@ -31,7 +31,7 @@ struct EnvironmentParams {
 struct EnvironmentSample {
   double current_east_mps = 0.0;
   double current_north_mps = 0.0;
-  double wind_east_mps = 0.0;   ///< velocity of the air (where it blows TO)
+  double wind_east_mps = 0.0;  ///< velocity of the air (where it blows TO)
   double wind_north_mps = 0.0;
   double air_density_kg_m3 = 1.225;
 };

@@ -19,12 +19,12 @@
 namespace convoy::hull {
 
 struct HullState {
-  double x_m = 0.0;      ///< east
-  double y_m = 0.0;      ///< north
-  double psi_rad = 0.0;  ///< compass heading, wrapped to [0, 2 pi) after each step
-  double u_mps = 0.0;    ///< surge through the water
-  double v_mps = 0.0;    ///< sway through the water (starboard positive)
-  double r_radps = 0.0;  ///< yaw rate
+  double x_m = 0.0;             ///< east
+  double y_m = 0.0;             ///< north
+  double psi_rad = 0.0;         ///< compass heading, wrapped to [0, 2 pi) after each step
+  double u_mps = 0.0;           ///< surge through the water
+  double v_mps = 0.0;           ///< sway through the water (starboard positive)
+  double r_radps = 0.0;         ///< yaw rate
   double zeta_left_pct = 0.0;   ///< left thruster input actually applied (after lag)
   double zeta_right_pct = 0.0;  ///< right thruster input actually applied (after lag)
 };
@@ -41,7 +41,7 @@ using StateVector = Eigen::Matrix<double, 8, 1>;
 
 /// Ground-referenced quantities a navigation sensor reports.
 struct HullKinematics {
-  double heading_deg = 0.0;          ///< [0, 360)
+  double heading_deg = 0.0;  ///< [0, 360)
   double speed_over_ground_mps = 0.0;
   double course_over_ground_deg = 0.0;
   double yaw_rate_degps = 0.0;

@@ -17,19 +17,19 @@ enum class CoriolisForm {
 
 struct HeronParams {
   // Inertia H = diag(m1, m2, I_z).
-  double mass_surge_kg = 38.0;  ///< m1: 28 kg hull + 10 kg payload [desc]; no added mass known.
-  double mass_sway_kg = 38.0;   ///< m2: as m1.
+  double mass_surge_kg = 38.0;      ///< m1: 28 kg hull + 10 kg payload [desc]; no added mass known.
+  double mass_sway_kg = 38.0;       ///< m2: as m1.
   double inertia_yaw_kg_m2 = 30.0;  ///< I_z: [authors] (the description's 10 is a placeholder).
 
   // Linear damping D_L and quadratic damping D_q (Eq. 9). Surge values are [desc]'s 16.45 and
   // 2.942 scaled by 1.8 [cal] so that full thrust gives 1.79 m/s (vendor: about 1.7 m/s; the
   // helm's maximum 2.0 m/s). With [desc]'s values unscaled the top speed would be 2.75 m/s.
   double damping_surge_lin_n_s_per_m = 29.61;
-  double damping_sway_lin_n_s_per_m = 15.80;          ///< [desc]
-  double damping_yaw_lin_n_m_s_per_rad = 6.0;          ///< [desc]
-  double damping_surge_quad_n_s2_per_m2 = 5.2956;      ///< [desc] 2.942 x 1.8 [cal]
-  double damping_sway_quad_n_s2_per_m2 = 2.762;        ///< [desc]
-  double damping_yaw_quad_n_m_s2_per_rad2 = 5.0;       ///< [desc]
+  double damping_sway_lin_n_s_per_m = 15.80;       ///< [desc]
+  double damping_yaw_lin_n_m_s_per_rad = 6.0;      ///< [desc]
+  double damping_surge_quad_n_s2_per_m2 = 5.2956;  ///< [desc] 2.942 x 1.8 [cal]
+  double damping_sway_quad_n_s2_per_m2 = 2.762;    ///< [desc]
+  double damping_yaw_quad_n_m_s2_per_rad2 = 5.0;   ///< [desc]
 
   CoriolisForm coriolis = CoriolisForm::kPaper;
 
@@ -39,10 +39,10 @@ struct HeronParams {
   double thrust_fwd_quad_n_per_pct2 = 0.00111739;
   double thrust_rev_lin_n_per_pct = 0.14253913;
   double thrust_rev_quad_n_per_pct2 = 0.00065652;
-  double thrust_force_limit_n = 35.0;    ///< per thruster [desc]
-  double thruster_lag_s = 0.05;          ///< first-order actuator time constant [desc]
-  double thruster_offset_y_m = 0.3777;   ///< moment arm p: thrusters at y = +-0.3777 m [desc]
-  bool allow_reverse = false;            ///< im300's default mixer never reverses [paper]
+  double thrust_force_limit_n = 35.0;   ///< per thruster [desc]
+  double thruster_lag_s = 0.05;         ///< first-order actuator time constant [desc]
+  double thruster_offset_y_m = 0.3777;  ///< moment arm p: thrusters at y = +-0.3777 m [desc]
+  bool allow_reverse = false;           ///< im300's default mixer never reverses [paper]
 
   // Wind loading (only used when the environment has wind). Areas from [desc]'s 1.35 x 1.0 m
   // footprint with about 0.3 m of hull and payload above the water; coefficients are typical
@@ -51,7 +51,8 @@ struct HeronParams {
   double wind_area_lateral_m2 = 0.45;
   double wind_coeff_surge = 0.8;
   double wind_coeff_sway = 1.0;
-  double wind_center_of_pressure_x_m = 0.10;  ///< ahead of the centre of mass: the bow falls off downwind
+  double wind_center_of_pressure_x_m =
+      0.10;  ///< ahead of the centre of mass: the bow falls off downwind
 
   /// Throws convoy::ConfigError naming the key and value of the first bad field.
   void validate() const;

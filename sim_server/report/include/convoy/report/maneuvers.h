@@ -25,14 +25,13 @@ struct Sample {
 };
 
 struct SurgeStep {
-  double top_speed_mps = 0.0;     ///< surge after duration_s at the input (steady by then)
-  double time_to_90pct_s = 0.0;   ///< first time surge >= 0.9 x top speed
+  double top_speed_mps = 0.0;    ///< surge after duration_s at the input (steady by then)
+  double time_to_90pct_s = 0.0;  ///< first time surge >= 0.9 x top speed
   std::vector<Sample> samples;
 };
 
 /// Both thrusters stepped from rest to zeta_pct at t = 0.
-SurgeStep surge_step(const hull::HeronHull& hull, double zeta_pct, double dt_s,
-                     double duration_s);
+SurgeStep surge_step(const hull::HeronHull& hull, double zeta_pct, double dt_s, double duration_s);
 
 struct TurningCircle {
   double diameter_m = 0.0;        ///< mean of east and north extents over the last full turn
@@ -47,8 +46,8 @@ TurningCircle turning_circle(const hull::HeronHull& hull, double thrust_pct, dou
 
 struct HeadingStep {
   double step_deg = 0.0;
-  double overshoot_deg = 0.0;  ///< furthest past the target, in the step's direction
-  double rise_time_s = 0.0;    ///< from 10 % to 90 % of the step
+  double overshoot_deg = 0.0;    ///< furthest past the target, in the step's direction
+  double rise_time_s = 0.0;      ///< from 10 % to 90 % of the step
   double settling_time_s = 0.0;  ///< after which |error| stays within band_deg
   double band_deg = 0.0;
   bool settled = false;
