@@ -6,3 +6,34 @@ add_library(convoy_frontseat
 target_include_directories(convoy_frontseat PUBLIC frontseat/include)
 target_link_libraries(convoy_frontseat PUBLIC convoy_common)
 convoy_warnings(convoy_frontseat)
+
+# The IvP helm: decision domain, behaviour interface, weighted argmax (paper Eq. 1).
+add_library(convoy_helm helm/src/decision_domain.cpp helm/src/helm.cpp)
+target_include_directories(convoy_helm PUBLIC helm/include)
+target_link_libraries(convoy_helm PUBLIC convoy_common)
+convoy_warnings(convoy_helm)
+
+# Helm behaviours: waypoint, ConvoyPD (leader and follower), ConvoyBaseline, collision
+# avoidance, operating region.
+add_library(convoy_behaviours
+  behaviours/src/params.cpp
+  behaviours/src/collision_avoidance.cpp
+  behaviours/src/op_region.cpp)
+target_include_directories(convoy_behaviours PUBLIC behaviours/include)
+target_link_libraries(convoy_behaviours PUBLIC convoy_helm convoy_common)
+convoy_warnings(convoy_behaviours)
+
+# Fleet messages, ports and the in-memory fleet bus with its comms model.
+add_library(convoy_fleet fleet/src/comms_params.cpp)
+target_include_directories(convoy_fleet PUBLIC fleet/include)
+target_link_libraries(convoy_fleet PUBLIC convoy_common)
+convoy_warnings(convoy_fleet)
+
+# Convoy formation by recursive auctions with the Dubins-turn bid.
+add_library(convoy_auction auction/src/auction_params.cpp)
+target_include_directories(convoy_auction PUBLIC auction/include)
+target_link_libraries(convoy_auction PUBLIC convoy_common)
+convoy_warnings(convoy_auction)
+
+add_subdirectory(metrics)
+add_subdirectory(mission)

@@ -30,3 +30,7 @@ if(CLANG_FORMAT)
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(clang_format_check PROPERTIES LABELS lint)
 endif()
+
+add_subdirectory(metrics)
+add_subdirectory(mission)
+add_subdirectory(guardrails)

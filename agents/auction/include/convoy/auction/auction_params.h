@@ -1,0 +1,15 @@
+#pragma once
+// Parameters of convoy formation by recursive auctions (convoy-facts section 3).
+
+#include <string>
+
+namespace convoy::auction {
+
+struct AuctionParams {
+  double bid_window_s = 2.0;    ///< bids are collected for this long after a task appears
+  double rebid_period_s = 0.5;  ///< bids are re-sent this often inside the window (lossy radio)
+  double turn_radius_m = 5.0;   ///< Dubins-turn radius of the bid
+  void validate(const std::string& prefix = "auction") const;
+};
+
+}  // namespace convoy::auction

@@ -1,0 +1,101 @@
+#pragma once
+// Parameter structs of the helm behaviours. Defaults at the declaration, unit in each name;
+// each struct's validate() is the one place its values are checked and throws
+// convoy::ConfigError naming <prefix>.<field> and the value. The mission loader fills these
+// from a mission file; the behaviours take them by value.
+
+#include <string>
+#include <vector>
+
+namespace convoy::behaviours {
+
+struct Point2 {
+  double x_m = 0.0;  ///< east
+  double y_m = 0.0;  ///< north
+  bool operator==(const Point2&) const = default;
+};
+
+struct WaypointParams {
+  std::vector<Point2> points;     ///< the circuit (a closed polygon when laps > 1)
+  int laps = 1;                   ///< times round the polygon; 1 = visit the points once
+  double speed_mps = 1.2;
+  double capture_radius_m = 3.0;  ///< a waypoint is reached inside this radius
+  double slip_radius_m = 8.0;     ///< ... or inside this one once the range starts to grow
+  double lead_distance_m = 6.0;   ///< steer at a point this far ahead on the track line
+  double priority = 100.0;
+  void validate(const std::string& prefix = "waypoint") const;
+};
+
+/// Which convoy speed policy followers run.
+enum class Policy { kBaseline, kPd, kPdPsc };
+const char* to_string(Policy policy);
+
+struct ConvoyPdParams {
+  double nominal_speed_mps = 1.2;    ///< u_n
+  double max_speed_mps = 1.5;
+  double ideal_range_m = 7.0;        ///< r_d
+  double point_spacing_m = 1.0;      ///< Delta r: the leader seeds a point per this odometry
+  double full_stop_range_m = 3.0;    ///< speed 0 at or inside this range along the trail
+  double capture_range_m = 2.0;      ///< pop the next point inside this
+  double slip_range_m = 10.0;        ///< ... or inside this and more than 90 deg off heading
+  double max_lag_m = 20.0;           ///< drop old points when range > r_d + this
+  double kp1 = 0.1;                  ///< Eq. 2 gains
+  double kp2 = 0.0;
+  double kd1 = 0.1;
+  double kd2 = 0.0;
+  // Partial state coupling (Eq. 3 case II: direct neighbours; Eq. 4 case III: all).
+  bool coupling = false;
+  int coupling_case = 2;             ///< 2 or 3
+  double kpc_lead = 0.0;             ///< leading-neighbour gains (the paper set them to 0)
+  double kdc_lead = 0.0;
+  double kpc_trail = 0.05;           ///< trailing-neighbour gains
+  double kdc_trail = 0.0;
+  double neighbour_timeout_s = 3.0;  ///< neighbour errors older than this are ignored
+  double error_publish_period_s = 0.5;
+  double turn_rate_time_constant_s = 10.0;  ///< low-pass of the leader's embedded turn rate
+  double empty_queue_speed_fraction = 0.5;  ///< speed = this x u_n when the queue is empty
+  double course_base_width_deg = 180.0;
+  double priority = 200.0;
+  void validate(const std::string& prefix = "convoy_pd") const;
+};
+
+struct BaselineParams {
+  double full_stop_range_m = 1.0;
+  double slower_range_m = 6.5;
+  double ideal_range_m = 7.0;
+  double faster_range_m = 10.0;
+  double full_lag_range_m = 45.0;
+  double lag_speed_delta_mps = 0.75;
+  double lead_speed_window_s = 2.0;   ///< the leader's speed is averaged over this
+  double inter_mark_range_m = 3.0;    ///< drop a marker when the target is this far from the newest
+  double capture_range_m = 3.0;
+  double slip_range_m = 15.0;
+  double tail_length_max_m = 10.0;
+  double max_speed_mps = 1.5;
+  double course_base_width_deg = 180.0;
+  double priority = 200.0;
+  void validate(const std::string& prefix = "baseline") const;
+};
+
+struct CollisionAvoidanceParams {
+  double outer_range_m = 20.0;      ///< contacts beyond this are ignored (weight 0)
+  double inner_range_m = 10.0;      ///< full weight at or inside this
+  double completed_range_m = 25.0;  ///< a contact beyond this is forgotten
+  double min_util_cpa_m = 4.0;      ///< CPA at or under this: utility 0
+  double max_util_cpa_m = 8.0;      ///< CPA at or over this: utility 100
+  double horizon_s = 30.0;          ///< CPA is sought over this look-ahead
+  double contact_timeout_s = 5.0;   ///< contacts with older reports are ignored
+  double priority = 200.0;
+  void validate(const std::string& prefix = "collision_avoidance") const;
+};
+
+enum class OpRegionMode { kAllStop, kRecover };
+
+struct OpRegionParams {
+  std::vector<Point2> polygon;  ///< convex, either winding; empty = no operating region
+  OpRegionMode mode = OpRegionMode::kAllStop;
+  double priority = 300.0;      ///< weight of the recover objective
+  void validate(const std::string& prefix = "op_region") const;
+};
+
+}  // namespace convoy::behaviours

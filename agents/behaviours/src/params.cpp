@@ -1,0 +1,139 @@
+#include "convoy/behaviours/params.h"
+
+#include <string>
+
+#include "convoy/common/validation.h"
+
+namespace convoy::behaviours {
+
+const char* to_string(Policy policy) {
+  switch (policy) {
+    case Policy::kBaseline: return "baseline";
+    case Policy::kPd: return "pd";
+    case Policy::kPdPsc: return "pd_psc";
+  }
+  return "unknown";
+}
+
+namespace {
+
+void validate_points(const std::string& key, const std::vector<Point2>& points) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    require_in_range(k + ".x_m", points[i].x_m, -1e6, 1e6);
+    require_in_range(k + ".y_m", points[i].y_m, -1e6, 1e6);
+  }
+}
+
+}  // namespace
+
+void WaypointParams::validate(const std::string& p) const {
+  if (points.empty()) fail_config(p + ".points", 0.0, "needs at least one point");
+  validate_points(p + ".points", points);
+  if (laps < 1) fail_config(p + ".laps", laps, "must be >= 1");
+  if (laps > 1 && points.size() < 2) {
+    fail_config(p + ".laps", laps, "more than one lap needs a circuit of at least 2 points");
+  }
+  require_in_range(p + ".speed_mps", speed_mps, 0.1, 2.0);
+  require_positive(p + ".capture_radius_m", capture_radius_m);
+  require_positive(p + ".slip_radius_m", slip_radius_m);
+  if (slip_radius_m < capture_radius_m) {
+    fail_config(p + ".slip_radius_m", slip_radius_m, "must be >= capture_radius_m");
+  }
+  require_non_negative(p + ".lead_distance_m", lead_distance_m);
+  require_positive(p + ".priority", priority);
+}
+
+void ConvoyPdParams::validate(const std::string& p) const {
+  require_in_range(p + ".nominal_speed_mps", nominal_speed_mps, 0.1, 2.0);
+  require_in_range(p + ".max_speed_mps", max_speed_mps, 0.1, 2.0);
+  if (max_speed_mps < nominal_speed_mps) {
+    fail_config(p + ".max_speed_mps", max_speed_mps, "must be >= nominal_speed_mps");
+  }
+  require_positive(p + ".ideal_range_m", ideal_range_m);
+  require_in_range(p + ".point_spacing_m", point_spacing_m, 0.05, 50.0);
+  require_non_negative(p + ".full_stop_range_m", full_stop_range_m);
+  if (full_stop_range_m >= ideal_range_m) {
+    fail_config(p + ".full_stop_range_m", full_stop_range_m, "must be < ideal_range_m");
+  }
+  require_positive(p + ".capture_range_m", capture_range_m);
+  require_positive(p + ".slip_range_m", slip_range_m);
+  if (slip_range_m < capture_range_m) {
+    fail_config(p + ".slip_range_m", slip_range_m, "must be >= capture_range_m");
+  }
+  require_positive(p + ".max_lag_m", max_lag_m);
+  require_non_negative(p + ".kp1", kp1);
+  require_non_negative(p + ".kp2", kp2);
+  require_non_negative(p + ".kd1", kd1);
+  require_non_negative(p + ".kd2", kd2);
+  if (coupling_case != 2 && coupling_case != 3) {
+    fail_config(p + ".coupling_case", coupling_case, "must be 2 (case II) or 3 (case III)");
+  }
+  require_non_negative(p + ".kpc_lead", kpc_lead);
+  require_non_negative(p + ".kdc_lead", kdc_lead);
+  require_non_negative(p + ".kpc_trail", kpc_trail);
+  require_non_negative(p + ".kdc_trail", kdc_trail);
+  // The authors' rule: trailing coupling must not outweigh the own range term.
+  if (coupling && kp1 - 2.0 * kpc_trail < 0.0) {
+    fail_config(p + ".kpc_trail", kpc_trail, "must satisfy kp1 - 2 * kpc_trail >= 0");
+  }
+  require_positive(p + ".neighbour_timeout_s", neighbour_timeout_s);
+  require_positive(p + ".error_publish_period_s", error_publish_period_s);
+  require_positive(p + ".turn_rate_time_constant_s", turn_rate_time_constant_s);
+  require_in_range(p + ".empty_queue_speed_fraction", empty_queue_speed_fraction, 0.0, 1.0);
+  require_in_range(p + ".course_base_width_deg", course_base_width_deg, 1.0, 180.0);
+  require_positive(p + ".priority", priority);
+}
+
+void BaselineParams::validate(const std::string& p) const {
+  require_non_negative(p + ".full_stop_range_m", full_stop_range_m);
+  require_positive(p + ".slower_range_m", slower_range_m);
+  require_positive(p + ".ideal_range_m", ideal_range_m);
+  require_positive(p + ".faster_range_m", faster_range_m);
+  require_positive(p + ".full_lag_range_m", full_lag_range_m);
+  if (!(full_stop_range_m < slower_range_m && slower_range_m <= ideal_range_m &&
+        ideal_range_m <= faster_range_m && faster_range_m < full_lag_range_m)) {
+    fail_config(p + ".slower_range_m", slower_range_m,
+                "ranges must satisfy full_stop < slower <= ideal <= faster < full_lag");
+  }
+  require_non_negative(p + ".lag_speed_delta_mps", lag_speed_delta_mps);
+  require_positive(p + ".lead_speed_window_s", lead_speed_window_s);
+  require_positive(p + ".inter_mark_range_m", inter_mark_range_m);
+  require_positive(p + ".capture_range_m", capture_range_m);
+  require_positive(p + ".slip_range_m", slip_range_m);
+  require_positive(p + ".tail_length_max_m", tail_length_max_m);
+  require_in_range(p + ".max_speed_mps", max_speed_mps, 0.1, 2.0);
+  require_in_range(p + ".course_base_width_deg", course_base_width_deg, 1.0, 180.0);
+  require_positive(p + ".priority", priority);
+}
+
+void CollisionAvoidanceParams::validate(const std::string& p) const {
+  require_positive(p + ".outer_range_m", outer_range_m);
+  require_positive(p + ".inner_range_m", inner_range_m);
+  if (inner_range_m > outer_range_m) {
+    fail_config(p + ".inner_range_m", inner_range_m, "must be <= outer_range_m");
+  }
+  require_positive(p + ".completed_range_m", completed_range_m);
+  if (completed_range_m < outer_range_m) {
+    fail_config(p + ".completed_range_m", completed_range_m, "must be >= outer_range_m");
+  }
+  require_non_negative(p + ".min_util_cpa_m", min_util_cpa_m);
+  require_positive(p + ".max_util_cpa_m", max_util_cpa_m);
+  if (max_util_cpa_m <= min_util_cpa_m) {
+    fail_config(p + ".max_util_cpa_m", max_util_cpa_m, "must be > min_util_cpa_m");
+  }
+  require_positive(p + ".horizon_s", horizon_s);
+  require_positive(p + ".contact_timeout_s", contact_timeout_s);
+  require_positive(p + ".priority", priority);
+}
+
+void OpRegionParams::validate(const std::string& p) const {
+  if (!polygon.empty() && polygon.size() < 3) {
+    fail_config(p + ".polygon", static_cast<double>(polygon.size()),
+                "needs at least 3 vertices (or none)");
+  }
+  validate_points(p + ".polygon", polygon);
+  require_positive(p + ".priority", priority);
+}
+
+}  // namespace convoy::behaviours

@@ -1,0 +1,63 @@
+#pragma once
+// The helm's decision domain (paper Eq. 1, convoy-facts section 8): course 0..359 deg in 1 deg
+// steps x speed 0..2.0 m/s in 0.1 m/s steps, and a utility grid over it.
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace convoy::helm {
+
+inline constexpr int kCourseCount = 360;
+inline constexpr int kSpeedCount = 21;
+inline constexpr double kSpeedStepMps = 0.1;
+inline constexpr double kMaxSpeedMps = 2.0;
+inline constexpr std::size_t kCellCount = kCourseCount * kSpeedCount;
+
+constexpr double course_of(int course_index) { return static_cast<double>(course_index); }
+constexpr double speed_of(int speed_index) { return kSpeedStepMps * speed_index; }
+/// Nearest speed index for a speed (clamped to the domain).
+int speed_index_of(double speed_mps);
+/// Nearest course index for a compass course (wrapped).
+int course_index_of(double course_deg);
+
+/// Utility over the domain, values nominally in [0, 100]; cell (course c, speed s) at
+/// s * kCourseCount + c, so that one speed row is contiguous.
+class UtilityGrid {
+ public:
+  UtilityGrid() : cells_(kCellCount, 0.0f) {}
+
+  float& at(int course_index, int speed_index) {
+    return cells_[static_cast<std::size_t>(speed_index * kCourseCount + course_index)];
+  }
+  float at(int course_index, int speed_index) const {
+    return cells_[static_cast<std::size_t>(speed_index * kCourseCount + course_index)];
+  }
+  float* data() { return cells_.data(); }
+  const float* data() const { return cells_.data(); }
+  void fill(float value);
+
+  /// The usual IvP objective: w_course * course_utility(c) + w_speed * speed_utility(s), both
+  /// given in [0, 100]; weights are normalised to sum to 1.
+  void set_coupled(const std::array<float, kCourseCount>& course_utility,
+                   const std::array<float, kSpeedCount>& speed_utility, double course_weight,
+                   double speed_weight);
+
+ private:
+  std::vector<float> cells_;
+};
+
+/// A peak: 100 at the centre, falling linearly to 0 at base_width from the centre
+/// (ZAIC_PEAK-like: flat top of peak_width, then linear to the base).
+struct Peak {
+  double centre = 0.0;
+  double peak_width = 0.0;  ///< half-width of the flat top
+  double base_width = 1.0;  ///< half-width where utility reaches 0 (>= peak_width)
+};
+
+/// Course utility for a peak on the circle (distances wrap at 360).
+std::array<float, kCourseCount> course_peak(const Peak& peak);
+/// Speed utility for a peak on the speed axis.
+std::array<float, kSpeedCount> speed_peak(const Peak& peak);
+
+}  // namespace convoy::helm

@@ -1,0 +1,66 @@
+#include "convoy/helm/decision_domain.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "convoy/common/angles.h"
+
+namespace convoy::helm {
+
+int speed_index_of(double speed_mps) {
+  if (!std::isfinite(speed_mps)) return 0;
+  const long i = std::lround(speed_mps / kSpeedStepMps);
+  return static_cast<int>(std::clamp(i, 0L, static_cast<long>(kSpeedCount - 1)));
+}
+
+int course_index_of(double course_deg) {
+  if (!std::isfinite(course_deg)) return 0;
+  const long i = std::lround(wrap_deg_360(course_deg));
+  return static_cast<int>(i % kCourseCount);
+}
+
+void UtilityGrid::fill(float value) { std::fill(cells_.begin(), cells_.end(), value); }
+
+void UtilityGrid::set_coupled(const std::array<float, kCourseCount>& course_utility,
+                              const std::array<float, kSpeedCount>& speed_utility,
+                              double course_weight, double speed_weight) {
+  const double sum = course_weight + speed_weight;
+  const float wc = static_cast<float>(sum > 0.0 ? course_weight / sum : 0.5);
+  const float ws = static_cast<float>(sum > 0.0 ? speed_weight / sum : 0.5);
+  for (int s = 0; s < kSpeedCount; ++s) {
+    const float speed_term = ws * speed_utility[static_cast<std::size_t>(s)];
+    float* row = cells_.data() + s * kCourseCount;
+    for (int c = 0; c < kCourseCount; ++c) {
+      row[c] = wc * course_utility[static_cast<std::size_t>(c)] + speed_term;
+    }
+  }
+}
+
+namespace {
+
+float peak_value(double distance, const Peak& peak) {
+  const double d = std::abs(distance);
+  if (d <= peak.peak_width) return 100.0f;
+  if (d >= peak.base_width) return 0.0f;
+  return static_cast<float>(100.0 * (peak.base_width - d) / (peak.base_width - peak.peak_width));
+}
+
+}  // namespace
+
+std::array<float, kCourseCount> course_peak(const Peak& peak) {
+  std::array<float, kCourseCount> out{};
+  for (int c = 0; c < kCourseCount; ++c) {
+    out[static_cast<std::size_t>(c)] = peak_value(wrap_deg_180(course_of(c) - peak.centre), peak);
+  }
+  return out;
+}
+
+std::array<float, kSpeedCount> speed_peak(const Peak& peak) {
+  std::array<float, kSpeedCount> out{};
+  for (int s = 0; s < kSpeedCount; ++s) {
+    out[static_cast<std::size_t>(s)] = peak_value(speed_of(s) - peak.centre, peak);
+  }
+  return out;
+}
+
+}  // namespace convoy::helm

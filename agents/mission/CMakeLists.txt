@@ -1,0 +1,1 @@
+# Mission config and the protobuf text-format loader: owned by the mission work.
