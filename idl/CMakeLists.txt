@@ -26,7 +26,8 @@ add_library(convoy_idl ${IDL_SOURCES})
 target_include_directories(convoy_idl SYSTEM PUBLIC ${IDL_OUT})
 target_link_libraries(convoy_idl PUBLIC fastrtps fastcdr)
 
-set(CONVOY_PROTO_FILES ${CMAKE_CURRENT_SOURCE_DIR}/convoy_log.proto)
+set(CONVOY_PROTO_FILES ${CMAKE_CURRENT_SOURCE_DIR}/convoy_log.proto
+                       ${CMAKE_CURRENT_SOURCE_DIR}/mission.proto)
 add_library(convoy_proto)
 target_include_directories(convoy_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(convoy_proto PUBLIC protobuf::libprotobuf)
