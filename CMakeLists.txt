@@ -43,6 +43,7 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
 
 enable_testing()
 include(GoogleTest)

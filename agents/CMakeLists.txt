@@ -17,23 +17,36 @@ convoy_warnings(convoy_helm)
 # avoidance, operating region.
 add_library(convoy_behaviours
   behaviours/src/params.cpp
+  behaviours/src/waypoint.cpp
+  behaviours/src/convoy_pd_law.cpp
+  behaviours/src/point_queue.cpp
+  behaviours/src/convoy_pd.cpp
+  behaviours/src/convoy_baseline.cpp
   behaviours/src/collision_avoidance.cpp
   behaviours/src/op_region.cpp)
 target_include_directories(convoy_behaviours PUBLIC behaviours/include)
-target_link_libraries(convoy_behaviours PUBLIC convoy_helm convoy_common)
+target_link_libraries(convoy_behaviours PUBLIC convoy_helm convoy_fleet convoy_common)
 convoy_warnings(convoy_behaviours)
 
 # Fleet messages, ports and the in-memory fleet bus with its comms model.
-add_library(convoy_fleet fleet/src/comms_params.cpp)
+add_library(convoy_fleet fleet/src/comms_params.cpp fleet/src/messages.cpp fleet/src/memory_bus.cpp)
 target_include_directories(convoy_fleet PUBLIC fleet/include)
 target_link_libraries(convoy_fleet PUBLIC convoy_common)
 convoy_warnings(convoy_fleet)
 
 # Convoy formation by recursive auctions with the Dubins-turn bid.
-add_library(convoy_auction auction/src/auction_params.cpp)
+add_library(convoy_auction auction/src/auction_params.cpp auction/src/dubins_bid.cpp
+  auction/src/auction_engine.cpp)
 target_include_directories(convoy_auction PUBLIC auction/include)
-target_link_libraries(convoy_auction PUBLIC convoy_common)
+target_link_libraries(convoy_auction PUBLIC convoy_fleet convoy_common)
 convoy_warnings(convoy_auction)
 
 add_subdirectory(metrics)
 add_subdirectory(mission)
+
+# One vehicle's autonomy behind ports: helm + behaviours + auctions + frontseat.
+add_library(convoy_agent agent/src/agent.cpp)
+target_include_directories(convoy_agent PUBLIC agent/include)
+target_link_libraries(convoy_agent PUBLIC convoy_behaviours convoy_auction convoy_fleet
+                                          convoy_frontseat convoy_helm convoy_common)
+convoy_warnings(convoy_agent)

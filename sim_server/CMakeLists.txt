@@ -22,3 +22,16 @@ add_library(convoy_maneuvers report/src/maneuvers.cpp)
 target_include_directories(convoy_maneuvers PUBLIC report/include)
 target_link_libraries(convoy_maneuvers PUBLIC convoy_hull convoy_frontseat)
 convoy_warnings(convoy_maneuvers)
+
+# The deterministic single-process convoy run (agents + hulls + in-memory bus on a virtual clock).
+add_library(convoy_runner runner/src/convoy_run.cpp)
+target_include_directories(convoy_runner PUBLIC runner/include)
+target_link_libraries(convoy_runner PUBLIC convoy_agent convoy_mission convoy_metrics convoy_hull
+                                           convoy_fleet)
+convoy_warnings(convoy_runner)
+
+add_executable(convoy_bench tools/convoy_bench.cpp)
+target_link_libraries(convoy_bench PRIVATE convoy_runner convoy_mission CLI11::CLI11 fmt::fmt
+                                           nlohmann_json::nlohmann_json)
+target_compile_definitions(convoy_bench PRIVATE CONVOY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+convoy_warnings(convoy_bench)

@@ -1,1 +1,8 @@
-# Mission config and the protobuf text-format loader: owned by the mission work.
+# Mission config (validated structs) and the protobuf text-format mission loader. The protobuf
+# types stay private: users see only MissionConfig and the loader functions.
+add_library(convoy_mission src/mission_config.cpp src/mission_loader.cpp)
+target_include_directories(convoy_mission PUBLIC include)
+target_link_libraries(convoy_mission
+  PUBLIC convoy_behaviours convoy_fleet convoy_auction convoy_hull convoy_common
+  PRIVATE convoy_proto)
+convoy_warnings(convoy_mission)

@@ -40,9 +40,14 @@ namespace {
 
 float peak_value(double distance, const Peak& peak) {
   const double d = std::abs(distance);
-  if (d <= peak.peak_width) return 100.0f;
-  if (d >= peak.base_width) return 0.0f;
-  return static_cast<float>(100.0 * (peak.base_width - d) / (peak.base_width - peak.peak_width));
+  if (d <= peak.peak_width) {
+    const double drop = peak.peak_width > 0.0 ? peak.summit_delta * d / peak.peak_width : 0.0;
+    return static_cast<float>(100.0 - drop);
+  }
+  const double top = 100.0 - peak.summit_delta;
+  const double beyond = d - peak.peak_width;
+  if (beyond >= peak.base_width) return 0.0f;
+  return static_cast<float>(top * (1.0 - beyond / peak.base_width));
 }
 
 }  // namespace

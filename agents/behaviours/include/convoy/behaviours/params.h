@@ -7,13 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "convoy/common/point2.h"
+
 namespace convoy::behaviours {
 
-struct Point2 {
-  double x_m = 0.0;  ///< east
-  double y_m = 0.0;  ///< north
-  bool operator==(const Point2&) const = default;
-};
+using convoy::Point2;
 
 struct WaypointParams {
   std::vector<Point2> points;     ///< the circuit (a closed polygon when laps > 1)
@@ -94,6 +92,9 @@ enum class OpRegionMode { kAllStop, kRecover };
 struct OpRegionParams {
   std::vector<Point2> polygon;  ///< convex, either winding; empty = no operating region
   OpRegionMode mode = OpRegionMode::kAllStop;
+  /// Enforce the region only once the vehicle has first been inside it (MOOS-IvP's
+  /// trigger_on_poly_entry): the paper's start area lies on the region's edge.
+  bool arm_on_entry = true;
   double priority = 300.0;      ///< weight of the recover objective
   void validate(const std::string& prefix = "op_region") const;
 };

@@ -47,12 +47,14 @@ class UtilityGrid {
   std::vector<float> cells_;
 };
 
-/// A peak: 100 at the centre, falling linearly to 0 at base_width from the centre
-/// (ZAIC_PEAK-like: flat top of peak_width, then linear to the base).
+/// A peak (after IvP's ZAIC_PEAK): 100 at the centre, falling linearly by summit_delta over
+/// peak_width, then linearly to 0 over a further base_width. With summit_delta > 0 the utility
+/// is strictly highest at the centre, so the helm's argmax lands on it.
 struct Peak {
   double centre = 0.0;
-  double peak_width = 0.0;  ///< half-width of the flat top
-  double base_width = 1.0;  ///< half-width where utility reaches 0 (>= peak_width)
+  double peak_width = 0.0;    ///< distance over which utility drops by summit_delta
+  double base_width = 1.0;    ///< further distance over which it drops to 0
+  double summit_delta = 0.0;  ///< utility lost across the peak width, in [0, 100]
 };
 
 /// Course utility for a peak on the circle (distances wrap at 360).

@@ -1,0 +1,284 @@
+#include "convoy/agent/agent.h"
+
+#include <cmath>
+
+#include "convoy/common/angles.h"
+#include "convoy/common/validation.h"
+
+namespace convoy::agent {
+
+namespace {
+
+constexpr double kMaxCoordinateM = 1e6;
+constexpr double kMaxSpeedMps = 50.0;
+constexpr std::size_t kMaxNameLength = 64;
+constexpr std::size_t kMaxRoutePoints = 10000;
+
+bool finite_all(std::initializer_list<double> values) {
+  for (double v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+bool coordinate_ok(double v) { return std::abs(v) <= kMaxCoordinateM; }
+
+}  // namespace
+
+const char* to_string(Role role) {
+  switch (role) {
+    case Role::kIdle: return "idle";
+    case Role::kLeader: return "leader";
+    case Role::kFollower: return "follower";
+  }
+  return "unknown";
+}
+
+bool valid_vehicle_name(const std::string& name) {
+  if (name.empty() || name.size() > kMaxNameLength) return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+bool sanitize(const fleet::FleetMessage& message, RejectCounters& counters) {
+  const auto reject = [](std::uint64_t& counter) {
+    ++counter;
+    return false;
+  };
+  struct Visitor {
+    RejectCounters& c;
+    decltype(reject)& r;
+    bool operator()(const fleet::TrajectoryPoint& m) const {
+      if (!valid_vehicle_name(m.sender) || !valid_vehicle_name(m.recipient)) return r(c.bad_name);
+      if (!finite_all({m.x_m, m.y_m, m.seed_time_s, m.speed_mps, m.heading_deg,
+                       m.turn_rate_degps})) {
+        return r(c.non_finite);
+      }
+      if (!coordinate_ok(m.x_m) || !coordinate_ok(m.y_m) || m.speed_mps < 0.0 ||
+          m.speed_mps > kMaxSpeedMps || std::abs(m.turn_rate_degps) > 360.0) {
+        return r(c.out_of_range);
+      }
+      return true;
+    }
+    bool operator()(const fleet::NeighbourError& m) const {
+      if (!valid_vehicle_name(m.vehicle)) return r(c.bad_name);
+      if (!finite_all({m.range_error_m, m.speed_error_mps, m.stamp_s})) return r(c.non_finite);
+      if (m.rank < 1 || m.rank > 1000 || std::abs(m.range_error_m) > kMaxCoordinateM ||
+          std::abs(m.speed_error_mps) > kMaxSpeedMps) {
+        return r(c.out_of_range);
+      }
+      return true;
+    }
+    bool operator()(const fleet::NodeReport& m) const {
+      if (!valid_vehicle_name(m.vehicle)) return r(c.bad_name);
+      if (!finite_all({m.x_m, m.y_m, m.heading_deg, m.speed_mps, m.stamp_s})) {
+        return r(c.non_finite);
+      }
+      if (!coordinate_ok(m.x_m) || !coordinate_ok(m.y_m) || m.speed_mps < 0.0 ||
+          m.speed_mps > kMaxSpeedMps) {
+        return r(c.out_of_range);
+      }
+      return true;
+    }
+    bool operator()(const fleet::Task& m) const {
+      if (!valid_vehicle_name(m.issuer)) return r(c.bad_name);
+      if (m.kind == fleet::TaskKind::kConvoy && !valid_vehicle_name(m.target)) {
+        return r(c.bad_name);
+      }
+      for (const std::string& n : m.chain) {
+        if (!valid_vehicle_name(n)) return r(c.bad_name);
+      }
+      if (!finite_all({m.posted_s, m.speed_mps, m.target_x_m, m.target_y_m})) {
+        return r(c.non_finite);
+      }
+      if (m.points.size() > kMaxRoutePoints || m.chain.size() > 1000 || m.laps < 1 ||
+          m.laps > 1000 || m.speed_mps <= 0.0 || m.speed_mps > 2.0 ||
+          (m.kind == fleet::TaskKind::kWaypoint && m.points.empty())) {
+        return r(c.out_of_range);
+      }
+      for (const Point2& p : m.points) {
+        if (!finite_all({p.x_m, p.y_m})) return r(c.non_finite);
+        if (!coordinate_ok(p.x_m) || !coordinate_ok(p.y_m)) return r(c.out_of_range);
+      }
+      return true;
+    }
+    bool operator()(const fleet::Bid& m) const {
+      if (!valid_vehicle_name(m.bidder)) return r(c.bad_name);
+      if (!finite_all({m.cost_m, m.stamp_s})) return r(c.non_finite);
+      if (m.cost_m < 0.0 || m.cost_m > kMaxCoordinateM) return r(c.out_of_range);
+      return true;
+    }
+    bool operator()(const fleet::ConvoyStatus& m) const {
+      if (!valid_vehicle_name(m.vehicle)) return r(c.bad_name);
+      return true;
+    }
+    bool operator()(const fleet::GroundCommand& m) const {
+      if (!std::isfinite(m.stamp_s)) return r(c.non_finite);
+      return true;
+    }
+  };
+  return std::visit(Visitor{counters, reject}, message);
+}
+
+void AgentParams::validate() const {
+  if (!valid_vehicle_name(name)) {
+    throw ConfigError("agent.name = \"" + name + "\": must be 1-64 of [A-Za-z0-9_-]");
+  }
+  waypoint.validate();
+  convoy_pd.validate();
+  baseline.validate();
+  collision_avoidance.validate();
+  op_region.validate();
+  auction.validate();
+  frontseat.validate();
+  require_positive("agent.node_report_period_s", node_report_period_s);
+  require_positive("agent.status_period_s", status_period_s);
+  require_positive("agent.contact_timeout_s", contact_timeout_s);
+}
+
+Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
+    : params_(params),
+      fleet_(fleet),
+      auction_(params.name, params.auction),
+      frontseat_(params.frontseat) {
+  params_.validate();
+  const bool pd = params_.policy != behaviours::Policy::kBaseline;
+  params_.convoy_pd.coupling = params_.policy == behaviours::Policy::kPdPsc;
+  waypoint_ = helm_.add(std::make_unique<behaviours::BhvWaypoint>("waypoint", params_.waypoint));
+  waypoint_->set_run_condition([this] { return role_ == Role::kLeader; });
+  convoy_pd_ = helm_.add(
+      std::make_unique<behaviours::BhvConvoyPd>("convoy_pd", params_.name, params_.convoy_pd));
+  convoy_pd_->set_run_condition(
+      [this, pd] { return role_ == Role::kLeader || (role_ == Role::kFollower && pd); });
+  baseline_ = helm_.add(
+      std::make_unique<behaviours::BhvConvoyBaseline>("convoy_baseline", params_.baseline));
+  baseline_->set_run_condition([this, pd] { return role_ == Role::kFollower && !pd; });
+  auto* avoid = helm_.add(std::make_unique<behaviours::BhvCollisionAvoidance>(
+      "collision_avoidance", params_.collision_avoidance));
+  avoid->set_run_condition([this] { return role_ != Role::kIdle; });
+  auto* region =
+      helm_.add(std::make_unique<behaviours::BhvOpRegion>("op_region", params_.op_region));
+  region->set_run_condition([this] { return role_ != Role::kIdle; });
+}
+
+void Agent::handle(const fleet::FleetMessage& message) {
+  if (!sanitize(message, rejected_)) return;
+  if (const auto* p = std::get_if<fleet::TrajectoryPoint>(&message)) {
+    convoy_pd_->receive_point(*p);
+  } else if (const auto* e = std::get_if<fleet::NeighbourError>(&message)) {
+    convoy_pd_->receive_neighbour_error(*e);
+  } else if (const auto* n = std::get_if<fleet::NodeReport>(&message)) {
+    if (n->vehicle == params_.name) return;
+    helm::Contact& c = contacts_[n->vehicle];
+    if (n->stamp_s < c.stamp_s) return;  // out of order
+    c = helm::Contact{n->vehicle, n->x_m, n->y_m, n->heading_deg, n->speed_mps, n->stamp_s};
+  } else if (const auto* t = std::get_if<fleet::Task>(&message)) {
+    auction_.on_task(*t);
+  } else if (const auto* b = std::get_if<fleet::Bid>(&message)) {
+    auction_.on_bid(*b);
+  } else if (const auto* g = std::get_if<fleet::GroundCommand>(&message)) {
+    if (g->kind == fleet::GroundCommandKind::kHalt) halted_ = true;
+    if (g->kind == fleet::GroundCommandKind::kResume) halted_ = false;
+  }
+}
+
+void Agent::apply(const auction::Assignment& won) {
+  if (won.leader) {
+    role_ = Role::kLeader;
+    waypoint_->assign(won.task.points, won.task.laps, won.task.speed_mps);
+    convoy_pd_->make_leader(won.task.task_id);
+  } else {
+    role_ = Role::kFollower;
+    convoy_pd_->make_follower(won.target, won.rank);
+    baseline_->make_follower(won.target);
+  }
+}
+
+std::string Agent::behaviour_states() const {
+  std::string out;
+  for (const auto& b : helm_.behaviours()) {
+    if (!out.empty()) out += ',';
+    out += b->name();
+    out += ':';
+    out += helm::to_string(b->state());
+  }
+  return out;
+}
+
+void Agent::publish_periodic(double now_s, const NavInput& nav) {
+  for (fleet::TrajectoryPoint& p : convoy_pd_->take_outgoing()) fleet_.publish(std::move(p));
+  if (auto e = convoy_pd_->take_error_report(now_s)) fleet_.publish(*e);
+  if (now_s - last_node_report_s_ >= params_.node_report_period_s) {
+    last_node_report_s_ = now_s;
+    fleet_.publish(fleet::NodeReport{params_.name, nav.x_m, nav.y_m, nav.heading_deg,
+                                     nav.speed_mps, now_s, to_string(role_)});
+  }
+  if (now_s - last_status_s_ >= params_.status_period_s) {
+    last_status_s_ = now_s;
+    const behaviours::ConvoyFollowState& f = snapshot_.follow;
+    fleet::ConvoyStatus s;
+    s.vehicle = params_.name;
+    s.role = to_string(role_);
+    s.target = snapshot_.target;
+    s.rank = snapshot_.rank;
+    s.queue_length = static_cast<int>(f.queue_length);
+    s.range_error_m = f.range_error_m;
+    s.speed_error_mps = f.speed_error_mps;
+    s.desired_speed_mps = snapshot_.decision.speed_mps;
+    s.desired_heading_deg = snapshot_.decision.course_deg;
+    s.in_range = role_ == Role::kFollower && f.valid && std::abs(f.range_error_m) <= 4.0;
+    s.behaviours = behaviour_states();
+    s.stamp_s = now_s;
+    fleet_.publish(s);
+  }
+}
+
+frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
+  for (const fleet::FleetMessage& m : fleet_.take_inbox()) handle(m);
+
+  auction::AuctionEngine::Step step =
+      auction_.tick(now_s, auction::Pose{nav.x_m, nav.y_m, nav.heading_deg});
+  for (const fleet::FleetMessage& m : step.to_send) fleet_.publish(m);
+  if (step.won) apply(*step.won);
+  if (const auto follower = auction_.follower()) convoy_pd_->set_follower(*follower);
+
+  contact_list_.clear();
+  for (auto it = contacts_.begin(); it != contacts_.end();) {
+    if (now_s - it->second.stamp_s > params_.contact_timeout_s) {
+      it = contacts_.erase(it);
+    } else {
+      contact_list_.push_back(it->second);
+      ++it;
+    }
+  }
+  helm::HelmContext ctx;
+  ctx.time_s = now_s;
+  ctx.nav = helm::OwnNav{nav.x_m, nav.y_m, nav.heading_deg, nav.speed_mps, nav.yaw_rate_degps,
+                         nav.stamp_s};
+  ctx.contacts = &contact_list_;
+  snapshot_.decision = helm_.tick(ctx);
+
+  snapshot_.role = role_;
+  snapshot_.halted = halted_;
+  snapshot_.rank = convoy_pd_->rank();
+  snapshot_.target = convoy_pd_->target();
+  snapshot_.follower = convoy_pd_->follower();
+  snapshot_.follow = params_.policy == behaviours::Policy::kBaseline ? baseline_->follow_state()
+                                                                      : convoy_pd_->follow_state();
+  snapshot_.route_complete = waypoint_->state() == helm::BehaviourState::kComplete;
+
+  publish_periodic(now_s, nav);
+
+  const bool stop = halted_ || snapshot_.decision.all_stop;
+  frontseat_.set_nav(nav.heading_deg, nav.speed_mps, nav.stamp_s);
+  frontseat_.set_helm(snapshot_.decision.course_deg, stop ? 0.0 : snapshot_.decision.speed_mps,
+                      now_s);
+  snapshot_.frontseat = frontseat_.update(now_s);
+  return snapshot_.frontseat.thrusters;
+}
+
+}  // namespace convoy::agent

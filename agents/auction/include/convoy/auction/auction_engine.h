@@ -1,0 +1,84 @@
+#pragma once
+// Convoy formation by recursive auctions (paper section III.B, convoy-facts section 3), as
+// seen by one vehicle. Decentralised: every vehicle hears the same tasks and bids and computes
+// the same winner (lowest bid, ties by name); nobody assigns anyone.
+//
+// A waypoint task (from the ground station) is bid on by every free vehicle with the Dubins
+// bid to the route's first point; its winner leads. The winner of each auction posts a convoy
+// task "follow me" carrying the convoy ordered so far (`chain`); free vehicles not in the
+// chain bid the Dubins distance to the winner's position; the winner of that follows it and
+// posts the next task. A convoy task that draws no bid ends the recursion.
+//
+// Bids close at task.posted_s + bid_window_s (the same instant for every vehicle). Inside the
+// window bidders re-send their bid, and the issuer its task, every rebid_period_s, so that a
+// lossy radio rarely leaves two vehicles with different bid sets.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "convoy/auction/auction_params.h"
+#include "convoy/fleet/messages.h"
+
+namespace convoy::auction {
+
+struct Pose {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double heading_deg = 0.0;
+};
+
+/// What this vehicle won.
+struct Assignment {
+  bool leader = false;
+  std::string target;               ///< followers: the vehicle ahead
+  int rank = 0;                     ///< 0 leader, k follower
+  std::vector<std::string> chain;   ///< convoy order up to and including this vehicle
+  fleet::Task task;                 ///< the task won (the route, for the leader)
+};
+
+class AuctionEngine {
+ public:
+  AuctionEngine(std::string self, const AuctionParams& params);  ///< validates params
+
+  void on_task(const fleet::Task& task);
+  void on_bid(const fleet::Bid& bid);
+
+  struct Step {
+    std::vector<fleet::FleetMessage> to_send;
+    std::optional<Assignment> won;
+  };
+  /// Sends (re)bids and re-posts, closes auctions whose window ended, and posts the next
+  /// convoy task when this vehicle wins.
+  Step tick(double now_s, const Pose& pose);
+
+  bool assigned() const { return assigned_; }
+  /// The longest convoy order heard so far (leader first).
+  const std::vector<std::string>& chain() const { return chain_; }
+  /// The vehicle right behind `self` in the chain, if known.
+  std::optional<std::string> follower() const;
+  /// True once a convoy task closed without bids: everyone is in the chain.
+  bool formation_complete() const { return complete_; }
+
+ private:
+  struct Auction {
+    fleet::Task task;
+    std::map<std::string, double> bids;
+    bool bidding = false;  ///< this vehicle takes part
+    std::optional<double> my_cost;
+    double last_send_s = -1e9;
+    bool closed = false;
+  };
+  void learn_chain(const std::vector<std::string>& chain);
+
+  std::string self_;
+  AuctionParams params_;
+  std::map<std::uint32_t, Auction> auctions_;
+  bool assigned_ = false;
+  bool complete_ = false;
+  std::vector<std::string> chain_;
+};
+
+}  // namespace convoy::auction

@@ -1,0 +1,106 @@
+#include "convoy/auction/auction_engine.h"
+
+#include <algorithm>
+
+#include "convoy/auction/dubins_bid.h"
+
+namespace convoy::auction {
+
+AuctionEngine::AuctionEngine(std::string self, const AuctionParams& params)
+    : self_(std::move(self)), params_(params) {
+  params_.validate();
+}
+
+void AuctionEngine::learn_chain(const std::vector<std::string>& chain) {
+  if (chain.size() > chain_.size()) chain_ = chain;
+}
+
+void AuctionEngine::on_task(const fleet::Task& task) {
+  learn_chain(task.chain);
+  if (auctions_.count(task.task_id) != 0) return;  // a re-post
+  Auction a;
+  a.task = task;
+  const bool excluded =
+      std::find(task.chain.begin(), task.chain.end(), self_) != task.chain.end();
+  a.bidding = !assigned_ && !excluded;
+  auctions_.emplace(task.task_id, std::move(a));
+}
+
+void AuctionEngine::on_bid(const fleet::Bid& bid) {
+  auto it = auctions_.find(bid.task_id);
+  if (it == auctions_.end() || it->second.closed) return;
+  it->second.bids[bid.bidder] = bid.cost_m;
+}
+
+std::optional<std::string> AuctionEngine::follower() const {
+  const auto it = std::find(chain_.begin(), chain_.end(), self_);
+  if (it == chain_.end() || it + 1 == chain_.end()) return std::nullopt;
+  return *(it + 1);
+}
+
+AuctionEngine::Step AuctionEngine::tick(double now_s, const Pose& pose) {
+  Step step;
+  for (auto& [id, a] : auctions_) {
+    if (a.closed) continue;
+    const double close_s = a.task.posted_s + params_.bid_window_s;
+    if (now_s < close_s) {
+      if (now_s - a.last_send_s < params_.rebid_period_s) continue;
+      a.last_send_s = now_s;
+      if (a.task.issuer == self_) step.to_send.emplace_back(a.task);
+      if (!a.bidding || assigned_) continue;
+      if (!a.my_cost) {
+        double tx = a.task.target_x_m;
+        double ty = a.task.target_y_m;
+        if (a.task.kind == fleet::TaskKind::kWaypoint && !a.task.points.empty()) {
+          tx = a.task.points.front().x_m;
+          ty = a.task.points.front().y_m;
+        }
+        a.my_cost =
+            dubins_bid(pose.x_m, pose.y_m, pose.heading_deg, tx, ty, params_.turn_radius_m).cost_m;
+        a.bids[self_] = *a.my_cost;
+      }
+      step.to_send.emplace_back(fleet::Bid{id, self_, *a.my_cost, now_s});
+      continue;
+    }
+    a.closed = true;
+    if (a.bids.empty()) {
+      if (a.task.kind == fleet::TaskKind::kConvoy) complete_ = true;
+      continue;
+    }
+    // Lowest bid; ties by name (std::map iterates names in order, strict < keeps the first).
+    auto best = a.bids.begin();
+    for (auto it = a.bids.begin(); it != a.bids.end(); ++it) {
+      if (it->second < best->second) best = it;
+    }
+    if (best->first != self_ || assigned_) continue;
+    assigned_ = true;
+    Assignment won;
+    won.leader = a.task.kind == fleet::TaskKind::kWaypoint;
+    won.task = a.task;
+    won.chain = won.leader ? std::vector<std::string>{} : a.task.chain;
+    won.target = won.leader ? std::string() : a.task.target;
+    won.rank = static_cast<int>(won.chain.size());
+    won.chain.push_back(self_);
+    learn_chain(won.chain);
+
+    fleet::Task next;
+    next.task_id = id + 1;
+    next.kind = fleet::TaskKind::kConvoy;
+    next.issuer = self_;
+    next.posted_s = now_s;
+    next.points = a.task.points;
+    next.laps = a.task.laps;
+    next.speed_mps = a.task.speed_mps;
+    next.target = self_;
+    next.target_x_m = pose.x_m;
+    next.target_y_m = pose.y_m;
+    next.chain = won.chain;
+    on_task(next);
+    auctions_[next.task_id].last_send_s = now_s;
+    step.to_send.emplace_back(next);
+    step.won = std::move(won);
+  }
+  return step;
+}
+
+}  // namespace convoy::auction

@@ -1,0 +1,59 @@
+#pragma once
+// A follower's convoy point queue (paper section III.C, convoy-facts section 1).
+//
+// Points arrive from the target in seeding order and are pursued oldest first. update() pops
+// the front point while it is within the capture range, or within the slip range and more
+// than 90 deg off the current heading; popped points are returned so that the caller can
+// forward them to its own follower. The range to the target is measured along the queued
+// trail: |own -> first| + sum |p_i -> p_i+1| + |last -> target| (straight line when empty).
+// When that range exceeds r_d + max lag, the oldest points are dropped (not forwarded).
+
+#include <cstddef>
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "convoy/behaviours/params.h"
+#include "convoy/fleet/messages.h"
+
+namespace convoy::behaviours {
+
+struct QueueGeometry {
+  double capture_range_m = 2.0;
+  double slip_range_m = 10.0;
+  double ideal_range_m = 7.0;
+  double max_lag_m = 20.0;
+};
+
+class PointQueue {
+ public:
+  explicit PointQueue(const QueueGeometry& geometry) : geometry_(geometry) {}
+
+  /// Appends a point; points not newer (by seq) than the newest seen are ignored. Returns
+  /// whether it was queued.
+  bool push(const fleet::TrajectoryPoint& point);
+
+  /// Pops captured/slipped points for the vehicle at (x, y) on heading_deg.
+  std::vector<fleet::TrajectoryPoint> update(double x_m, double y_m, double heading_deg);
+
+  /// Range along the trail from (x, y) to the target at (tx, ty).
+  double range_along_m(double x_m, double y_m, double target_x_m, double target_y_m) const;
+
+  /// Drops the oldest points while the range along exceeds r_d + max lag (keeps at least
+  /// one). Returns how many were dropped.
+  std::size_t drop_lagging(double x_m, double y_m, double target_x_m, double target_y_m);
+
+  bool empty() const { return points_.empty(); }
+  std::size_t size() const { return points_.size(); }
+  const fleet::TrajectoryPoint& front() const { return points_.front(); }
+  const std::deque<fleet::TrajectoryPoint>& points() const { return points_; }
+  void clear();
+
+ private:
+  QueueGeometry geometry_;
+  std::deque<fleet::TrajectoryPoint> points_;
+  double trail_length_m_ = 0.0;  ///< sum of |p_i -> p_i+1| over the queue, kept incrementally
+  std::optional<std::uint64_t> newest_seq_;
+};
+
+}  // namespace convoy::behaviours

@@ -1,0 +1,43 @@
+#pragma once
+// Waypoint behaviour: drives a polyline (optionally several laps of a closed circuit) by
+// track-line following. The first leg runs from where the vehicle is when the behaviour starts
+// (the lead-in) to the first point. On each leg the course points at a spot lead_distance_m
+// ahead of the vehicle's projection on the track line, which keeps the path straight between
+// waypoints. A waypoint is reached inside capture_radius_m, or inside slip_radius_m once the
+// range to it starts growing. After the last point of the last lap the behaviour completes.
+
+#include <cstddef>
+#include <vector>
+
+#include "convoy/behaviours/params.h"
+#include "convoy/helm/behaviour.h"
+
+namespace convoy::behaviours {
+
+class BhvWaypoint : public helm::Behaviour {
+ public:
+  BhvWaypoint(std::string name, const WaypointParams& params);  ///< validates params
+
+  /// Replaces the route (a new waypoint task); the lead-in restarts from the next tick.
+  void assign(const std::vector<Point2>& points, int laps, double speed_mps);
+
+  helm::BehaviourOutput tick(const helm::HelmContext& ctx, helm::UtilityGrid& grid) override;
+  void on_run_start() override;
+
+  /// Index of the waypoint being driven to, over the whole route (laps unrolled).
+  std::size_t leg_index() const { return leg_; }
+  std::size_t route_size() const { return route_.size(); }
+  bool finished() const { return leg_ >= route_.size(); }
+
+ private:
+  void build_route();
+
+  WaypointParams params_;
+  std::vector<Point2> route_;  ///< the points of every lap, in order
+  std::size_t leg_ = 0;
+  bool have_leg_start_ = false;
+  Point2 leg_start_;
+  double last_range_m_ = -1.0;
+};
+
+}  // namespace convoy::behaviours

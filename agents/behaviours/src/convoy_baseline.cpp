@@ -1,0 +1,114 @@
+#include "convoy/behaviours/convoy_baseline.h"
+
+#include <cmath>
+
+#include "convoy/common/angles.h"
+
+namespace convoy::behaviours {
+
+double baseline_speed_mps(const BaselineParams& p, double lead, double range, double contact) {
+  double speed = 0.0;
+  if (contact <= p.full_stop_range_m) {
+    speed = 0.0;
+  } else if (range <= p.slower_range_m) {
+    speed = lead * std::max(0.0, range - p.full_stop_range_m) /
+            (p.slower_range_m - p.full_stop_range_m);
+  } else if (range <= p.faster_range_m) {
+    speed = lead;
+  } else if (range <= p.full_lag_range_m) {
+    speed = lead + p.lag_speed_delta_mps * (range - p.faster_range_m) /
+                       (p.full_lag_range_m - p.faster_range_m);
+  } else {
+    speed = lead + p.lag_speed_delta_mps;
+  }
+  return std::clamp(speed, 0.0, p.max_speed_mps);
+}
+
+BhvConvoyBaseline::BhvConvoyBaseline(std::string name, const BaselineParams& params)
+    : helm::Behaviour(std::move(name)), params_(params) {
+  params_.validate();
+}
+
+helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
+                                              helm::UtilityGrid& grid) {
+  const helm::Contact* target = nullptr;
+  for (const helm::Contact& c : *ctx.contacts) {
+    if (c.name == target_) target = &c;
+  }
+  if (target == nullptr) {
+    follow_.valid = false;
+    return {};
+  }
+  const double x = ctx.nav.x_m;
+  const double y = ctx.nav.y_m;
+  if (target->stamp_s > last_report_stamp_s_) {
+    last_report_stamp_s_ = target->stamp_s;
+    speeds_.push_back({target->stamp_s, target->speed_mps});
+    if (markers_.empty() || std::hypot(target->x_m - markers_.back().x_m,
+                                       target->y_m - markers_.back().y_m) >=
+                                params_.inter_mark_range_m) {
+      markers_.push_back({target->x_m, target->y_m});
+    }
+  }
+  while (!speeds_.empty() && speeds_.front().stamp_s < ctx.time_s - params_.lead_speed_window_s) {
+    speeds_.pop_front();
+  }
+  double lead_speed = target->speed_mps;
+  if (!speeds_.empty()) {
+    double sum = 0.0;
+    for (const SpeedSample& s : speeds_) sum += s.speed_mps;
+    lead_speed = sum / static_cast<double>(speeds_.size());
+  }
+
+  const auto tail_length = [&] {
+    double length = 0.0;
+    for (std::size_t i = 1; i < markers_.size(); ++i) {
+      length += std::hypot(markers_[i].x_m - markers_[i - 1].x_m,
+                           markers_[i].y_m - markers_[i - 1].y_m);
+    }
+    if (!markers_.empty()) {
+      length += std::hypot(target->x_m - markers_.back().x_m, target->y_m - markers_.back().y_m);
+    }
+    return length;
+  };
+  // Remove the aft marker on capture, slip, or an over-long tail.
+  while (!markers_.empty()) {
+    const Marker& aft = markers_.front();
+    const double d = std::hypot(aft.x_m - x, aft.y_m - y);
+    bool remove = d <= params_.capture_range_m;
+    if (!remove && d <= params_.slip_range_m) {
+      const double off =
+          wrap_deg_180(bearing_deg(aft.x_m - x, aft.y_m - y) - ctx.nav.heading_deg);
+      remove = std::abs(off) > 90.0;
+    }
+    if (!remove) remove = markers_.size() > 1 && tail_length() > params_.tail_length_max_m;
+    if (!remove) break;
+    markers_.pop_front();
+  }
+
+  const double contact_range = std::hypot(target->x_m - x, target->y_m - y);
+  double range = contact_range;
+  double aim_x = target->x_m;
+  double aim_y = target->y_m;
+  if (!markers_.empty()) {
+    range = std::hypot(markers_.front().x_m - x, markers_.front().y_m - y) + tail_length();
+    aim_x = markers_.front().x_m;
+    aim_y = markers_.front().y_m;
+  }
+  follow_.valid = true;
+  follow_.queue_length = markers_.size();
+  follow_.range_along_m = range;
+  follow_.range_error_m = range - params_.ideal_range_m;
+  follow_.speed_error_mps = lead_speed - ctx.nav.speed_mps;
+  follow_.desired_speed_mps = baseline_speed_mps(params_, lead_speed, range, contact_range);
+  follow_.desired_course_deg = bearing_deg(aim_x - x, aim_y - y);
+  grid.set_coupled(
+      helm::course_peak({follow_.desired_course_deg, 0.0, params_.course_base_width_deg, 0.0}),
+      helm::speed_peak({follow_.desired_speed_mps, 0.2, 1.0, 20.0}), 1.0, 1.0);
+  helm::BehaviourOutput out;
+  out.has_objective = true;
+  out.priority_weight = params_.priority;
+  return out;
+}
+
+}  // namespace convoy::behaviours

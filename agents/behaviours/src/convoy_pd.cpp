@@ -1,0 +1,191 @@
+#include "convoy/behaviours/convoy_pd.h"
+
+#include <cmath>
+
+#include "convoy/common/angles.h"
+
+namespace convoy::behaviours {
+
+namespace {
+
+// Points held back while no follower is known: a generous bound on the trail a late follower
+// can still be given (10 km at 1 m spacing).
+constexpr std::size_t kMaxHeldPoints = 10000;
+
+}  // namespace
+
+const char* to_string(ConvoyRole role) {
+  switch (role) {
+    case ConvoyRole::kNone: return "none";
+    case ConvoyRole::kLeader: return "leader";
+    case ConvoyRole::kFollower: return "follower";
+  }
+  return "unknown";
+}
+
+BhvConvoyPd::BhvConvoyPd(std::string name, std::string vehicle, const ConvoyPdParams& params)
+    : helm::Behaviour(std::move(name)),
+      vehicle_(std::move(vehicle)),
+      params_(params),
+      queue_(QueueGeometry{params.capture_range_m, params.slip_range_m, params.ideal_range_m,
+                           params.max_lag_m}) {
+  params_.validate();
+}
+
+void BhvConvoyPd::make_leader(std::uint32_t convoy_id) {
+  role_ = ConvoyRole::kLeader;
+  convoy_id_ = convoy_id;
+  target_.clear();
+  rank_ = 0;
+  queue_.clear();
+}
+
+void BhvConvoyPd::make_follower(const std::string& target, int rank) {
+  role_ = ConvoyRole::kFollower;
+  target_ = target;
+  rank_ = rank;
+}
+
+void BhvConvoyPd::set_follower(const std::string& follower) {
+  if (follower == follower_) return;
+  follower_ = follower;
+  for (fleet::TrajectoryPoint& p : held_) {
+    p.sender = vehicle_;
+    p.recipient = follower_;
+    outgoing_.push_back(std::move(p));
+  }
+  held_.clear();
+}
+
+void BhvConvoyPd::emit(fleet::TrajectoryPoint point) {
+  point.sender = vehicle_;
+  if (follower_.empty()) {
+    if (held_.size() < kMaxHeldPoints) held_.push_back(std::move(point));
+    return;
+  }
+  point.recipient = follower_;
+  outgoing_.push_back(std::move(point));
+}
+
+void BhvConvoyPd::receive_point(const fleet::TrajectoryPoint& point) {
+  if (role_ != ConvoyRole::kFollower || point.sender != target_ || point.recipient != vehicle_) {
+    return;
+  }
+  queue_.push(point);
+}
+
+void BhvConvoyPd::receive_neighbour_error(const fleet::NeighbourError& error) {
+  if (error.vehicle == vehicle_) return;
+  neighbours_[error.vehicle] = error;
+}
+
+std::vector<fleet::TrajectoryPoint> BhvConvoyPd::take_outgoing() {
+  std::vector<fleet::TrajectoryPoint> out;
+  out.swap(outgoing_);
+  return out;
+}
+
+std::optional<fleet::NeighbourError> BhvConvoyPd::take_error_report(double now_s) {
+  if (role_ != ConvoyRole::kFollower || !follow_.valid) return std::nullopt;
+  if (now_s - last_error_report_s_ < params_.error_publish_period_s) return std::nullopt;
+  last_error_report_s_ = now_s;
+  return fleet::NeighbourError{vehicle_, rank_, follow_.range_error_m, follow_.speed_error_mps,
+                               now_s};
+}
+
+helm::BehaviourOutput BhvConvoyPd::tick(const helm::HelmContext& ctx, helm::UtilityGrid& grid) {
+  now_s_ = ctx.time_s;
+  if (role_ == ConvoyRole::kLeader) {
+    tick_leader(ctx);
+    return {};
+  }
+  if (role_ == ConvoyRole::kFollower) return tick_follower(ctx, grid);
+  return {};
+}
+
+void BhvConvoyPd::tick_leader(const helm::HelmContext& ctx) {
+  const helm::OwnNav& nav = ctx.nav;
+  if (have_last_) {
+    const double dt = ctx.time_s - last_tick_s_;
+    if (dt > 0.0) {
+      const double keep = std::exp(-dt / params_.turn_rate_time_constant_s);
+      turn_rate_filtered_degps_ = turn_rate_filtered_degps_ * keep + nav.yaw_rate_degps * (1.0 - keep);
+    }
+    odometry_since_seed_m_ += std::hypot(nav.x_m - last_x_m_, nav.y_m - last_y_m_);
+  }
+  have_last_ = true;
+  last_x_m_ = nav.x_m;
+  last_y_m_ = nav.y_m;
+  last_tick_s_ = ctx.time_s;
+  if (seeded_any_ && odometry_since_seed_m_ < params_.point_spacing_m) return;
+  fleet::TrajectoryPoint p;
+  p.convoy_id = convoy_id_;
+  p.seq = next_seq_++;
+  p.x_m = nav.x_m;
+  p.y_m = nav.y_m;
+  p.seed_time_s = ctx.time_s;
+  p.speed_mps = nav.speed_mps;
+  p.heading_deg = nav.heading_deg;
+  p.turn_rate_degps = turn_rate_filtered_degps_;
+  seeded_any_ = true;
+  last_seed_x_m_ = nav.x_m;
+  last_seed_y_m_ = nav.y_m;
+  odometry_since_seed_m_ = 0.0;
+  emit(std::move(p));
+}
+
+helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
+                                                 helm::UtilityGrid& grid) {
+  const helm::OwnNav& nav = ctx.nav;
+  for (fleet::TrajectoryPoint& p : queue_.update(nav.x_m, nav.y_m, nav.heading_deg)) emit(p);
+
+  // Where the target is: its latest node report, else the newest queued point.
+  const helm::Contact* target = nullptr;
+  for (const helm::Contact& c : *ctx.contacts) {
+    if (c.name == target_) target = &c;
+  }
+  double tx = 0.0, ty = 0.0;
+  if (target != nullptr) {
+    tx = target->x_m;
+    ty = target->y_m;
+  } else if (!queue_.empty()) {
+    tx = queue_.points().back().x_m;
+    ty = queue_.points().back().y_m;
+  } else {
+    follow_.valid = false;
+    return {};
+  }
+  queue_.drop_lagging(nav.x_m, nav.y_m, tx, ty);
+
+  follow_.valid = true;
+  follow_.queue_length = queue_.size();
+  follow_.range_along_m = queue_.range_along_m(nav.x_m, nav.y_m, tx, ty);
+  follow_.range_error_m = follow_.range_along_m - params_.ideal_range_m;
+  if (queue_.empty()) {
+    follow_.speed_error_mps = 0.0;
+    follow_.desired_speed_mps = params_.empty_queue_speed_fraction * params_.nominal_speed_mps;
+    if (follow_.range_along_m <= params_.full_stop_range_m) follow_.desired_speed_mps = 0.0;
+    follow_.desired_course_deg = bearing_deg(tx - nav.x_m, ty - nav.y_m);
+  } else {
+    const fleet::TrajectoryPoint& next = queue_.front();
+    follow_.speed_error_mps = next.speed_mps - nav.speed_mps;
+    std::vector<NeighbourState> fresh;
+    for (const auto& [name, e] : neighbours_) {
+      if (ctx.time_s - e.stamp_s <= params_.neighbour_timeout_s) {
+        fresh.push_back({e.rank, e.range_error_m, e.speed_error_mps});
+      }
+    }
+    follow_.desired_speed_mps = convoy_desired_speed_mps(
+        params_, follow_.range_along_m, follow_.speed_error_mps, rank_, fresh);
+    follow_.desired_course_deg = bearing_deg(next.x_m - nav.x_m, next.y_m - nav.y_m);
+  }
+  grid.set_coupled(helm::course_peak({follow_.desired_course_deg, 0.0,
+                                      params_.course_base_width_deg, 0.0}),
+                   helm::speed_peak({follow_.desired_speed_mps, 0.2, 1.0, 20.0}), 1.0, 1.0);
+  helm::BehaviourOutput out;
+  out.has_objective = true;
+  out.priority_weight = params_.priority;
+  return out;
+}
+
+}  // namespace convoy::behaviours

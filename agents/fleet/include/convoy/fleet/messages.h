@@ -1,0 +1,102 @@
+#pragma once
+// Fleet messages as the core sees them: plain structs, converted to and from the wire (IDL
+// types) at the DDS adapter, or passed as they are by the in-memory bus. Times are sim seconds.
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "convoy/common/point2.h"
+
+namespace convoy::fleet {
+
+/// A point of the leader's trajectory with the leader's state when it was seeded, relayed
+/// sender -> recipient down the convoy (paper section III.C).
+struct TrajectoryPoint {
+  std::string sender;
+  std::string recipient;
+  std::uint32_t convoy_id = 0;
+  std::uint64_t seq = 0;  ///< seeding order, assigned by the leader
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double seed_time_s = 0.0;
+  double speed_mps = 0.0;
+  double heading_deg = 0.0;
+  double turn_rate_degps = 0.0;
+};
+
+/// A follower's errors for partial state coupling (Eq. 3/4).
+struct NeighbourError {
+  std::string vehicle;
+  int rank = 0;  ///< k: 1 for the first follower
+  double range_error_m = 0.0;
+  double speed_error_mps = 0.0;
+  double stamp_s = 0.0;
+};
+
+struct NodeReport {
+  std::string vehicle;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double heading_deg = 0.0;
+  double speed_mps = 0.0;
+  double stamp_s = 0.0;
+  std::string mode;  ///< idle, leader, follower
+};
+
+enum class TaskKind { kWaypoint, kConvoy };
+
+/// A task to auction. Waypoint: the circuit to drive. Convoy: "follow <target>", with the
+/// convoy ordered so far in `chain` (leader first); vehicles in the chain do not bid.
+struct Task {
+  std::uint32_t task_id = 0;
+  TaskKind kind = TaskKind::kWaypoint;
+  std::string issuer;
+  double posted_s = 0.0;  ///< bids close at posted_s + bid window, the same for everyone
+  std::vector<Point2> points;
+  int laps = 1;
+  double speed_mps = 1.2;
+  std::string target;
+  double target_x_m = 0.0;
+  double target_y_m = 0.0;
+  std::vector<std::string> chain;
+};
+
+struct Bid {
+  std::uint32_t task_id = 0;
+  std::string bidder;
+  double cost_m = 0.0;
+  double stamp_s = 0.0;
+};
+
+/// What one vehicle says about its convoy state (ground station status and logs).
+struct ConvoyStatus {
+  std::string vehicle;
+  std::string role;
+  std::string target;
+  int rank = 0;
+  int queue_length = 0;
+  double range_error_m = 0.0;
+  double speed_error_mps = 0.0;
+  double desired_speed_mps = 0.0;
+  double desired_heading_deg = 0.0;
+  bool in_range = false;
+  std::string behaviours;  ///< "name:state,..." of the helm's behaviours
+  double stamp_s = 0.0;
+};
+
+enum class GroundCommandKind { kHalt, kResume, kReturn };
+
+struct GroundCommand {
+  GroundCommandKind kind = GroundCommandKind::kHalt;
+  double stamp_s = 0.0;
+};
+
+using FleetMessage = std::variant<TrajectoryPoint, NeighbourError, NodeReport, Task, Bid,
+                                  ConvoyStatus, GroundCommand>;
+
+/// Name of the message's kind ("trajectory_point", ...), for counters and logs.
+const char* kind_name(const FleetMessage& message);
+
+}  // namespace convoy::fleet

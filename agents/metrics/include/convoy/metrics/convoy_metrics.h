@@ -1,0 +1,101 @@
+#pragma once
+// Convoy metrics of one run (paper Section V, convoy-facts section 4), from the recorded tracks
+// of every vehicle in convoy order. Pure code: no middleware, no I/O.
+//
+// convoy_order[0] is the leader; convoy_order[k], k = 1..N-1, is follower k, whose target is
+// convoy_order[k-1]. All tracks are sampled at the same times. With r_d = ideal_range_m:
+//
+//   I_s,k  = (L_0 - k r_d) / L_k                       (Eq. 5; L = sum of sample-to-sample
+//                                                       distances)
+//   I_t,k  = sum|dpsi_0| / sum|dpsi_k|                 (Eq. 6; dpsi wrapped to (-180, 180])
+//   r_e,k  = (s_{k-1} - s_k) - r_d                     (> 0: lagging)
+//   u_e,k  = U_0(s_k) - u_k
+//   PTIC_k = fraction of samples with follower k in range
+//
+// s_j(i) is the arc length of vehicle j's closest point on the leader's trail recorded up to
+// sample i (LeaderTrail); the leader's own s_0(i) is the trail's end. Each vehicle's projection
+// is tracked from sample to sample within +-(projection_window_m + the distance the vehicle
+// moved since the last sample) of arc around the previous one, so a circuit run twice never
+// projects onto the earlier lap; only the first sample searches the whole (then one-point)
+// trail. U_0(s) is the leader's speed when it was at arc s.
+//
+// Off the trail: a vehicle always gets a projection, however far it is from the trail, and r_e
+// stays the along-trail error. A follower counts as in range when |r_e| <= in_range_tolerance_m
+// and its distance from the trail is <= max_cross_track_m, so one abeam of its slot is not.
+//
+// Zero denominators: I_s (L_k = 0), I_t (follower never turned) and the string stability ratio
+// (previous follower's max |r_e| = 0) are 1 when the numerator is <= 0 too (nothing to do,
+// nothing done), and +infinity otherwise.
+
+#include <string>
+#include <vector>
+
+namespace convoy::metrics {
+
+struct TrackSample {
+  double t_s = 0.0;
+  double x_m = 0.0;          ///< east
+  double y_m = 0.0;          ///< north
+  double heading_deg = 0.0;  ///< compass, clockwise from north
+  double speed_mps = 0.0;
+};
+
+struct VehicleTrack {
+  std::string name;
+  std::vector<TrackSample> samples;
+};
+
+struct MetricsParams {
+  double ideal_range_m = 7.0;         ///< r_d: desired range to the target along the trail
+  double in_range_tolerance_m = 4.0;  ///< in range when |r_e| <= this
+  double collision_distance_m = 1.0;  ///< a pair closer than this is in collision
+  double projection_window_m = 20.0;  ///< arc searched each side of the previous projection
+  double max_cross_track_m = 11.0;    ///< farther off the trail is never in range
+  /// Throws convoy::ConfigError naming prefix.<field> and the value.
+  void validate(const std::string& prefix = "metrics") const;
+};
+
+struct FollowerMetrics {
+  int k = 0;  ///< position in the convoy, 1..N-1
+  std::string name;
+  double I_s = 0.0;   ///< straightness index, Eq. 5
+  double I_t = 0.0;   ///< turning index, Eq. 6
+  double ptic = 0.0;  ///< fraction of samples in range, [0, 1]
+  double mean_abs_range_error_m = 0.0;
+  double max_abs_range_error_m = 0.0;
+  double mean_abs_speed_error_mps = 0.0;
+  /// max|r_e| of follower k over that of follower k-1; 1 for k = 1.
+  double string_stability_ratio = 1.0;
+  double path_length_m = 0.0;  ///< L_k
+};
+
+/// One follower at one sample, for the time-series plots (paper Fig. 8).
+struct SeriesPoint {
+  double t_s = 0.0;
+  double range_error_m = 0.0;    ///< r_e
+  double speed_error_mps = 0.0;  ///< u_e
+  double cross_track_m = 0.0;    ///< distance from the leader's trail
+  bool in_range = false;
+};
+
+struct ConvoyMetrics {
+  double leader_path_length_m = 0.0;       ///< L_0
+  std::vector<FollowerMetrics> followers;  ///< followers[k-1] is follower k
+  double all_I_s = 0.0;                    ///< mean of the followers' I_s
+  double all_I_t = 0.0;                    ///< mean of the followers' I_t
+  double all_ptic = 0.0;          ///< fraction of samples with every follower in range at once
+  double min_separation_m = 0.0;  ///< closest any two vehicles came, leader included
+  int collisions = 0;  ///< pair entries into collision; a pair already in one at t0 counts
+  std::vector<std::vector<SeriesPoint>> series;  ///< series[k-1][i]: follower k, sample i
+  std::vector<bool> all_in_range;                ///< per sample: every follower in range
+  std::vector<double> times_s;                   ///< per sample
+};
+
+/// Computes every metric of one run in O(samples x (vehicles^2 + window)). Validates params
+/// (ConfigError) and throws std::invalid_argument, naming the track and sample, when there are
+/// fewer than 2 tracks, no samples, sample counts or times that differ between tracks (by more
+/// than 1e-6 s), times that do not strictly increase, or a non-finite sample field.
+ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_order,
+                                     const MetricsParams& params);
+
+}  // namespace convoy::metrics

@@ -1,0 +1,208 @@
+#include "convoy/metrics/convoy_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "convoy/common/angles.h"
+#include "convoy/common/validation.h"
+#include "convoy/metrics/trail_projection.h"
+
+namespace convoy::metrics {
+namespace {
+
+constexpr double kTimeTolerance_s = 1e-6;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+[[noreturn]] void fail(const std::string& what) {
+  throw std::invalid_argument("compute_convoy_metrics: " + what);
+}
+
+std::string where(const VehicleTrack& track, std::size_t i) {
+  return "track '" + track.name + "' sample " + std::to_string(i);
+}
+
+void require_finite_field(const VehicleTrack& track, std::size_t i, const char* field,
+                          double value) {
+  if (!std::isfinite(value)) {
+    fail(where(track, i) + ": " + field + " = " + format_value(value) + " is not finite");
+  }
+}
+
+void validate_tracks(const std::vector<VehicleTrack>& tracks) {
+  if (tracks.size() < 2) {
+    fail("needs a leader and at least one follower, got " + std::to_string(tracks.size()) +
+         " track(s)");
+  }
+  const VehicleTrack& leader = tracks.front();
+  if (leader.samples.empty()) fail("track '" + leader.name + "' has no samples");
+  for (const VehicleTrack& track : tracks) {
+    if (track.samples.size() != leader.samples.size()) {
+      fail("track '" + track.name + "' has " + std::to_string(track.samples.size()) +
+           " samples, leader '" + leader.name + "' has " + std::to_string(leader.samples.size()));
+    }
+    for (std::size_t i = 0; i < track.samples.size(); ++i) {
+      const TrackSample& s = track.samples[i];
+      require_finite_field(track, i, "t_s", s.t_s);
+      require_finite_field(track, i, "x_m", s.x_m);
+      require_finite_field(track, i, "y_m", s.y_m);
+      require_finite_field(track, i, "heading_deg", s.heading_deg);
+      require_finite_field(track, i, "speed_mps", s.speed_mps);
+      const double t0 = leader.samples[i].t_s;
+      if (std::abs(s.t_s - t0) > kTimeTolerance_s) {
+        fail(where(track, i) + ": t_s = " + format_value(s.t_s) + " differs from the leader's " +
+             format_value(t0));
+      }
+      if (i > 0 && !(s.t_s > track.samples[i - 1].t_s)) {
+        fail(where(track, i) + ": t_s = " + format_value(s.t_s) + " does not increase from " +
+             format_value(track.samples[i - 1].t_s));
+      }
+    }
+  }
+}
+
+double distance_m(const TrackSample& a, const TrackSample& b) {
+  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
+}
+
+double path_length_m(const VehicleTrack& track) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < track.samples.size(); ++i) {
+    sum += distance_m(track.samples[i - 1], track.samples[i]);
+  }
+  return sum;
+}
+
+double total_turning_deg(const VehicleTrack& track) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < track.samples.size(); ++i) {
+    sum += std::abs(wrap_deg_180(track.samples[i].heading_deg - track.samples[i - 1].heading_deg));
+  }
+  return sum;
+}
+
+// num / den with the header's rule for a zero denominator.
+double guarded_ratio(double num, double den) {
+  if (den > 0.0) return num / den;
+  return num <= 0.0 ? 1.0 : kInf;
+}
+
+}  // namespace
+
+void MetricsParams::validate(const std::string& p) const {
+  require_positive(p + ".ideal_range_m", ideal_range_m);
+  require_non_negative(p + ".in_range_tolerance_m", in_range_tolerance_m);
+  require_non_negative(p + ".collision_distance_m", collision_distance_m);
+  require_positive(p + ".projection_window_m", projection_window_m);
+  require_positive(p + ".max_cross_track_m", max_cross_track_m);
+}
+
+ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_order,
+                                     const MetricsParams& params) {
+  params.validate();
+  validate_tracks(convoy_order);
+
+  const std::size_t vehicles = convoy_order.size();
+  const std::size_t followers = vehicles - 1;
+  const std::size_t samples = convoy_order.front().samples.size();
+  const VehicleTrack& leader = convoy_order.front();
+  const double r_d = params.ideal_range_m;
+
+  ConvoyMetrics out;
+  out.leader_path_length_m = path_length_m(leader);
+  out.times_s.reserve(samples);
+  out.all_in_range.reserve(samples);
+  out.series.assign(followers, {});
+  for (auto& s : out.series) s.reserve(samples);
+
+  const TrackSample& first = leader.samples.front();
+  LeaderTrail trail(first.x_m, first.y_m, first.heading_deg, first.speed_mps);
+  std::vector<TrailProjection> projection(vehicles);
+  std::vector<double> arc_m(vehicles, 0.0);
+  std::vector<std::size_t> in_range_count(followers, 0);
+  std::vector<double> sum_abs_re(followers, 0.0);
+  std::vector<double> max_abs_re(followers, 0.0);
+  std::vector<double> sum_abs_ue(followers, 0.0);
+  std::size_t all_in_range_count = 0;
+
+  // Pairs (a, b), a < b, in row-major order.
+  std::vector<bool> pair_in_collision(vehicles * (vehicles - 1) / 2, false);
+  out.min_separation_m = kInf;
+
+  for (std::size_t i = 0; i < samples; ++i) {
+    const TrackSample& lead = leader.samples[i];
+    if (i > 0) trail.extend(lead.x_m, lead.y_m, lead.speed_mps);
+    arc_m[0] = trail.end_arc_m();
+
+    bool all_in = true;
+    for (std::size_t k = 1; k < vehicles; ++k) {
+      const TrackSample& me = convoy_order[k].samples[i];
+      if (i == 0) {
+        projection[k] = trail.project_global(me.x_m, me.y_m);
+      } else {
+        // Widen the window by the step so a coarsely sampled vehicle cannot outrun it.
+        const double w =
+            params.projection_window_m + distance_m(convoy_order[k].samples[i - 1], me);
+        projection[k] = trail.project_near(me.x_m, me.y_m, projection[k], w, w);
+      }
+      arc_m[k] = projection[k].arc_m;
+
+      const std::size_t f = k - 1;
+      const double r_e = (arc_m[k - 1] - arc_m[k]) - r_d;
+      const double u_e = trail.speed_at(projection[k]) - me.speed_mps;
+      const bool in_range = std::abs(r_e) <= params.in_range_tolerance_m &&
+                            projection[k].cross_track_m <= params.max_cross_track_m;
+      out.series[f].push_back({lead.t_s, r_e, u_e, projection[k].cross_track_m, in_range});
+      sum_abs_re[f] += std::abs(r_e);
+      max_abs_re[f] = std::max(max_abs_re[f], std::abs(r_e));
+      sum_abs_ue[f] += std::abs(u_e);
+      if (in_range) ++in_range_count[f];
+      all_in = all_in && in_range;
+    }
+    out.times_s.push_back(lead.t_s);
+    out.all_in_range.push_back(all_in);
+    if (all_in) ++all_in_range_count;
+
+    std::size_t pair = 0;
+    for (std::size_t a = 0; a < vehicles; ++a) {
+      for (std::size_t b = a + 1; b < vehicles; ++b, ++pair) {
+        const double d = distance_m(convoy_order[a].samples[i], convoy_order[b].samples[i]);
+        out.min_separation_m = std::min(out.min_separation_m, d);
+        const bool colliding = d < params.collision_distance_m;
+        if (colliding && !pair_in_collision[pair]) ++out.collisions;
+        pair_in_collision[pair] = colliding;
+      }
+    }
+  }
+
+  const double n = static_cast<double>(samples);
+  const double leader_turning_deg = total_turning_deg(leader);
+  out.followers.reserve(followers);
+  for (std::size_t k = 1; k < vehicles; ++k) {
+    const std::size_t f = k - 1;
+    FollowerMetrics m;
+    m.k = static_cast<int>(k);
+    m.name = convoy_order[k].name;
+    m.path_length_m = path_length_m(convoy_order[k]);
+    m.I_s = guarded_ratio(out.leader_path_length_m - static_cast<double>(k) * r_d, m.path_length_m);
+    m.I_t = guarded_ratio(leader_turning_deg, total_turning_deg(convoy_order[k]));
+    m.ptic = static_cast<double>(in_range_count[f]) / n;
+    m.mean_abs_range_error_m = sum_abs_re[f] / n;
+    m.max_abs_range_error_m = max_abs_re[f];
+    m.mean_abs_speed_error_mps = sum_abs_ue[f] / n;
+    m.string_stability_ratio = k == 1 ? 1.0 : guarded_ratio(max_abs_re[f], max_abs_re[f - 1]);
+    out.all_I_s += m.I_s;
+    out.all_I_t += m.I_t;
+    out.followers.push_back(std::move(m));
+  }
+  out.all_I_s /= static_cast<double>(followers);
+  out.all_I_t /= static_cast<double>(followers);
+  out.all_ptic = static_cast<double>(all_in_range_count) / n;
+  return out;
+}
+
+}  // namespace convoy::metrics

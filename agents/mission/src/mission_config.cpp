@@ -1,0 +1,89 @@
+#include "convoy/mission/mission_config.h"
+
+#include <cstdio>
+#include <string>
+
+#include "convoy/common/validation.h"
+
+namespace convoy::mission {
+
+namespace {
+
+constexpr double kMaxDurationS = 24.0 * 3600.0;
+constexpr double kMaxCoordinateM = 1e6;
+
+// The value as error messages show a string: quoted, non-printable bytes escaped.
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte >= 0x7f || c == '"' || c == '\\') {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(byte));
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+[[noreturn]] void fail_name(const std::string& key, const std::string& name,
+                            const std::string& rule) {
+  throw ConfigError(key + " = " + quoted(name) + ": " + rule);
+}
+
+bool is_name_char(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-';
+}
+
+void validate_vehicles(const std::vector<VehicleStart>& vehicles) {
+  if (vehicles.size() < 2) {
+    fail_config("vehicles", static_cast<double>(vehicles.size()), "needs at least 2 vehicles");
+  }
+  for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    const VehicleStart& v = vehicles[i];
+    const std::string k = "vehicles[" + std::to_string(i) + "]";
+    if (v.name.empty()) fail_name(k + ".name", v.name, "must not be empty");
+    for (const char c : v.name) {
+      if (!is_name_char(c)) fail_name(k + ".name", v.name, "must use only [A-Za-z0-9_-]");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (vehicles[j].name == v.name) {
+        fail_name(k + ".name", v.name,
+                  "must be unique (vehicle " + std::to_string(j) + " has the same name)");
+      }
+    }
+    require_in_range(k + ".x_m", v.x_m, -kMaxCoordinateM, kMaxCoordinateM);
+    require_in_range(k + ".y_m", v.y_m, -kMaxCoordinateM, kMaxCoordinateM);
+    require_finite(k + ".heading_deg", v.heading_deg);
+    if (v.heading_deg < 0.0 || v.heading_deg >= 360.0) {
+      fail_config(k + ".heading_deg", v.heading_deg, "must be in [0, 360)");
+    }
+  }
+}
+
+}  // namespace
+
+void MissionConfig::validate() const {
+  validate_vehicles(vehicles);
+  waypoint.validate();
+  convoy_pd.validate();
+  baseline.validate();
+  collision_avoidance.validate();
+  op_region.validate();
+  environment.validate();
+  comms.validate();
+  auction.validate();
+  require_positive("control_period_s", control_period_s);
+  if (control_period_s > 1.0) fail_config("control_period_s", control_period_s, "must be <= 1");
+  require_positive("duration_s", duration_s);
+  if (duration_s > kMaxDurationS) {
+    fail_config("duration_s", duration_s, "must be <= 86400 (24 h)");
+  }
+  require_non_negative("task_time_s", task_time_s);
+  if (task_time_s >= duration_s) fail_config("task_time_s", task_time_s, "must be < duration_s");
+}
+
+}  // namespace convoy::mission

@@ -1,0 +1,56 @@
+#pragma once
+// The deterministic single-process convoy run: N agents, N Heron hulls and the in-memory fleet
+// bus on one virtual clock, faster than real time. The ground station's part is played by a
+// bus endpoint "gs" that posts the mission's waypoint task at task_time_s. The run ends when
+// the leader finishes its route (plus a short settle) or at duration_s. Same mission, options
+// and seed: the same numbers.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "convoy/fleet/memory_bus.h"
+#include "convoy/metrics/convoy_metrics.h"
+#include "convoy/mission/mission_config.h"
+
+namespace convoy::runner {
+
+struct RunOptions {
+  std::optional<behaviours::Policy> policy;      ///< default: the mission's
+  std::optional<int> agents;                     ///< total vehicles; extras placed automatically
+  std::optional<std::vector<Point2>> waypoints;  ///< replaces the circuit
+  std::optional<int> laps;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> loss;       ///< comms drop fraction
+  std::optional<double> latency_s;  ///< comms latency
+  std::optional<double> wind_mps;   ///< mean wind speed (gust std = 0.14 x mean when set)
+  double sample_period_s = 0.5;     ///< track sampling for the metrics
+  /// Called now and then with the fraction of the mission done (for a progress bar).
+  std::function<void(double)> progress;
+};
+
+/// The mission with the options applied (what a run actually uses); validated.
+mission::MissionConfig apply_options(const mission::MissionConfig& mission,
+                                     const RunOptions& options);
+
+struct RunResult {
+  behaviours::Policy policy = behaviours::Policy::kPdPsc;
+  int agents = 0;
+  std::uint64_t seed = 0;
+  double ideal_range_m = 0.0;
+  bool convoy_formed = false;  ///< every vehicle in one chain, all agreeing on it
+  std::vector<std::string> chain;
+  metrics::ConvoyMetrics metrics;
+  std::vector<metrics::VehicleTrack> tracks;  ///< in chain order (unplaced vehicles last)
+  double sim_seconds = 0.0;
+  double wall_seconds = 0.0;
+  fleet::BusCounters bus;
+  std::uint64_t rejected_samples = 0;
+};
+
+/// Runs one mission. Throws convoy::ConfigError on an invalid mission or options.
+RunResult run_convoy(const mission::MissionConfig& mission, const RunOptions& options);
+
+}  // namespace convoy::runner

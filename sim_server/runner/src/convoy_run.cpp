@@ -1,0 +1,205 @@
+#include "convoy/runner/convoy_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <memory>
+
+#include "convoy/agent/agent.h"
+#include "convoy/common/angles.h"
+#include "convoy/common/seeded_rng.h"
+#include "convoy/common/validation.h"
+#include "convoy/hull/hull_fleet.h"
+
+namespace convoy::runner {
+
+namespace {
+
+constexpr double kSettleAfterRouteS = 5.0;
+
+/// Places `count` more vehicles in the start area's box (grown by 10 m), each at least 5 m from
+/// every other vehicle, with random headings; deterministic for a seed.
+void add_vehicles(mission::MissionConfig& m, int count, std::uint64_t seed) {
+  double min_x = 1e18, max_x = -1e18, min_y = 1e18, max_y = -1e18;
+  for (const auto& v : m.vehicles) {
+    min_x = std::min(min_x, v.x_m);
+    max_x = std::max(max_x, v.x_m);
+    min_y = std::min(min_y, v.y_m);
+    max_y = std::max(max_y, v.y_m);
+  }
+  min_x -= 10.0;
+  max_x += 10.0;
+  min_y -= 10.0;
+  max_y += 10.0;
+  SeededRng rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  for (int i = 0; i < count; ++i) {
+    for (int attempt = 0;; ++attempt) {
+      const double x = min_x + (max_x - min_x) * rng.uniform();
+      const double y = min_y + (max_y - min_y) * rng.uniform();
+      const double clearance = attempt < 1000 ? 5.0 : 2.0;
+      bool clear = true;
+      for (const auto& v : m.vehicles) clear &= std::hypot(v.x_m - x, v.y_m - y) >= clearance;
+      if (!clear) continue;
+      char name[16];
+      std::snprintf(name, sizeof name, "v%02d", static_cast<int>(m.vehicles.size()) + 1);
+      m.vehicles.push_back({name, x, y, std::floor(360.0 * rng.uniform())});
+      break;
+    }
+  }
+}
+
+}  // namespace
+
+mission::MissionConfig apply_options(const mission::MissionConfig& mission,
+                                     const RunOptions& o) {
+  mission::MissionConfig m = mission;
+  if (o.policy) m.policy = *o.policy;
+  if (o.seed) m.seed = *o.seed;
+  if (o.waypoints) m.waypoint.points = *o.waypoints;
+  if (o.laps) m.waypoint.laps = *o.laps;
+  if (o.loss) m.comms.drop_fraction = *o.loss;
+  if (o.latency_s) m.comms.latency_s = *o.latency_s;
+  if (o.wind_mps) {
+    m.environment.wind_mean_speed_mps = *o.wind_mps;
+    m.environment.gust_speed_std_mps = 0.14 * *o.wind_mps;
+  }
+  if (o.agents) {
+    if (*o.agents < 2) fail_config("agents", *o.agents, "must be >= 2");
+    const auto n = static_cast<std::size_t>(*o.agents);
+    if (n < m.vehicles.size()) {
+      m.vehicles.resize(n);
+    } else {
+      add_vehicles(m, *o.agents - static_cast<int>(m.vehicles.size()), m.seed);
+    }
+  }
+  m.environment.seed = m.seed;
+  m.validate();
+  return m;
+}
+
+RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const mission::MissionConfig m = apply_options(mission_in, options);
+
+  hull::HullFleet hulls(hull::HeronParams{}, m.environment, hull::IntegratorParams{});
+  fleet::MemoryBus bus(m.comms, m.seed);
+  std::vector<std::unique_ptr<agent::Agent>> agents;
+  for (const auto& v : m.vehicles) {
+    const std::size_t index = hulls.add_hull(v.x_m, v.y_m, v.heading_deg);
+    fleet::FleetPort& port = bus.connect(v.name, [&hulls, index] {
+      const hull::HullState& s = hulls.state(index);
+      return std::optional<std::pair<double, double>>({s.x_m, s.y_m});
+    });
+    agent::AgentParams p;
+    p.name = v.name;
+    p.policy = m.policy;
+    p.waypoint = m.waypoint;
+    p.convoy_pd = m.convoy_pd;
+    p.baseline = m.baseline;
+    p.collision_avoidance = m.collision_avoidance;
+    p.op_region = m.op_region;
+    p.auction = m.auction;
+    p.frontseat.control_period_s = m.control_period_s;
+    agents.push_back(std::make_unique<agent::Agent>(p, port));
+  }
+  fleet::FleetPort& gs = bus.connect("gs");
+
+  fleet::Task task;
+  task.task_id = 1;
+  task.kind = fleet::TaskKind::kWaypoint;
+  task.issuer = "gs";
+  task.points = m.waypoint.points;
+  task.laps = m.waypoint.laps;
+  task.speed_mps = m.waypoint.speed_mps;
+
+  const double dt = hulls.dt_s();
+  const int control_every = std::max(1, static_cast<int>(std::lround(m.control_period_s / dt)));
+  const int sample_every =
+      std::max(1, static_cast<int>(std::lround(options.sample_period_s / dt)));
+  const long max_steps = std::lround(m.duration_s / dt);
+  std::vector<metrics::VehicleTrack> tracks(m.vehicles.size());
+  for (std::size_t i = 0; i < tracks.size(); ++i) tracks[i].name = m.vehicles[i].name;
+
+  double task_sent_s = -1.0;
+  double route_done_s = -1.0;
+  long step = 0;
+  for (; step <= max_steps; ++step) {
+    const double t = static_cast<double>(step) * dt;
+    if (step % control_every == 0) {
+      if (t >= m.task_time_s && (task_sent_s < 0.0 || (t - task_sent_s >= m.auction.rebid_period_s &&
+                                                       t < task.posted_s + m.auction.bid_window_s))) {
+        if (task_sent_s < 0.0) task.posted_s = t;
+        task_sent_s = t;
+        gs.publish(task);
+      }
+      bus.advance_to(t);
+      gs.take_inbox();
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        const hull::HullKinematics k = hulls.kinematics(i);
+        const hull::HullState& s = hulls.state(i);
+        const agent::NavInput nav{s.x_m, s.y_m, k.heading_deg, k.speed_over_ground_mps,
+                                  k.yaw_rate_degps, t};
+        const frontseat::ThrusterPair cmd = agents[i]->tick(t, nav);
+        hulls.set_command(i, {cmd.left_pct, cmd.right_pct});
+        if (route_done_s < 0.0 && agents[i]->snapshot().route_complete) route_done_s = t;
+        if (std::getenv("CONVOY_DEBUG") && step % 1000 == 0) {
+          const auto& sn = agents[i]->snapshot();
+          std::fprintf(stderr, "t=%.0f %s role=%s tgt=%s fol=%s rank=%d q=%zu valid=%d range=%.1f ud=%.2f dec=%.0f/%.1f stop=%d %s fs=%s\n", t, agents[i]->name().c_str(), agent::to_string(sn.role), sn.target.c_str(), sn.follower.c_str(), sn.rank, sn.follow.queue_length, sn.follow.valid, sn.follow.range_along_m, sn.follow.desired_speed_mps, sn.decision.course_deg, sn.decision.speed_mps, sn.decision.all_stop, sn.decision.all_stop_reason.c_str(), frontseat::to_string(sn.frontseat.status));
+        }
+      }
+    }
+    if (t >= m.task_time_s && step % sample_every == 0) {
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        const hull::HullKinematics k = hulls.kinematics(i);
+        const hull::HullState& s = hulls.state(i);
+        tracks[i].samples.push_back({t, s.x_m, s.y_m, k.heading_deg, k.speed_over_ground_mps});
+      }
+    }
+    if (route_done_s >= 0.0 && t >= route_done_s + kSettleAfterRouteS) break;
+    if (options.progress && step % 5000 == 0) {
+      options.progress(static_cast<double>(step) / static_cast<double>(max_steps));
+    }
+    hulls.step();
+  }
+  if (options.progress) options.progress(1.0);
+
+  RunResult r;
+  r.policy = m.policy;
+  r.agents = static_cast<int>(m.vehicles.size());
+  r.seed = m.seed;
+  r.ideal_range_m = m.policy == behaviours::Policy::kBaseline ? m.baseline.ideal_range_m
+                                                              : m.convoy_pd.ideal_range_m;
+  r.sim_seconds = hulls.time_s();
+  for (const auto& a : agents) {
+    if (a->auction().chain().size() > r.chain.size()) r.chain = a->auction().chain();
+    r.rejected_samples += a->rejected().total();
+  }
+  r.convoy_formed = r.chain.size() == agents.size();
+  for (const auto& a : agents) r.convoy_formed &= a->auction().chain() == r.chain;
+
+  // Tracks in chain order, vehicles outside the chain after it.
+  for (const std::string& name : r.chain) {
+    for (auto& t : tracks) {
+      if (t.name == name) r.tracks.push_back(t);
+    }
+  }
+  for (auto& t : tracks) {
+    if (std::find(r.chain.begin(), r.chain.end(), t.name) == r.chain.end()) r.tracks.push_back(t);
+  }
+  if (r.chain.size() >= 2 && !r.tracks.front().samples.empty()) {
+    metrics::MetricsParams mp;
+    mp.ideal_range_m = r.ideal_range_m;
+    const std::vector<metrics::VehicleTrack> ordered(r.tracks.begin(),
+                                                     r.tracks.begin() +
+                                                         static_cast<std::ptrdiff_t>(r.chain.size()));
+    r.metrics = metrics::compute_convoy_metrics(ordered, mp);
+  }
+  r.bus = bus.counters();
+  r.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+}  // namespace convoy::runner
