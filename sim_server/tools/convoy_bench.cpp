@@ -34,7 +34,9 @@ const char* title(Policy p) {
 }
 
 // JSON numbers must be finite; an index with a zero denominator is reported as null.
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 nlohmann::json to_json(const RunResult& r) {
   const auto& m = r.metrics;
@@ -53,7 +55,8 @@ nlohmann::json to_json(const RunResult& r) {
   return {{"policy", convoy::behaviours::to_string(r.policy)},
           {"agents", r.agents},
           {"seed", r.seed},
-          {"all", {{"I_s", number(m.all_I_s)}, {"I_t", number(m.all_I_t)}, {"ptic", number(m.all_ptic)}}},
+          {"all",
+           {{"I_s", number(m.all_I_s)}, {"I_t", number(m.all_I_t)}, {"ptic", number(m.all_ptic)}}},
           {"per_agent", per_agent},
           {"min_separation_m", number(m.min_separation_m)},
           {"collisions", m.collisions},
@@ -87,10 +90,11 @@ void print_table(const RunResult& r) {
   for (const auto& f : m.followers) fmt::print(" {:.2f}", f.mean_abs_range_error_m);
   fmt::print("   max |r_e| (m) ");
   for (const auto& f : m.followers) fmt::print(" {:.1f}", f.max_abs_range_error_m);
-  fmt::print("\nmin separation {:.2f} m, collisions (< 1 m) {}, {:.0f} sim s in {:.2f} wall s "
-             "({:.0f}x real time)\n\n",
-             m.min_separation_m, m.collisions, r.sim_seconds, r.wall_seconds,
-             r.sim_seconds / std::max(r.wall_seconds, 1e-9));
+  fmt::print(
+      "\nmin separation {:.2f} m, collisions (< 1 m) {}, {:.0f} sim s in {:.2f} wall s "
+      "({:.0f}x real time)\n\n",
+      m.min_separation_m, m.collisions, r.sim_seconds, r.wall_seconds,
+      r.sim_seconds / std::max(r.wall_seconds, 1e-9));
 }
 
 void write_csv(const std::filesystem::path& dir, const RunResult& r) {
@@ -113,8 +117,7 @@ void write_csv(const std::filesystem::path& dir, const RunResult& r) {
     for (std::size_t i = 0; i < m.series[k].size(); ++i) {
       const auto& p = m.series[k][i];
       out.print("{:.2f},{},{},{:.3f},{:.3f},{},{}\n", p.t_s, k + 1, m.followers[k].name,
-                p.range_error_m, p.speed_error_mps, p.in_range ? 1 : 0,
-                m.all_in_range[i] ? 1 : 0);
+                p.range_error_m, p.speed_error_mps, p.in_range ? 1 : 0, m.all_in_range[i] ? 1 : 0);
     }
   }
 }

@@ -30,6 +30,7 @@ OpRegionParams region(OpRegionMode mode, std::vector<Point2> polygon = kSquareCc
   OpRegionParams p;
   p.polygon = std::move(polygon);
   p.mode = mode;
+  p.arm_on_entry = false;  // most tests start outside on purpose
   return p;
 }
 
@@ -295,6 +296,17 @@ TEST(BhvOpRegion, HelmRecoverPointsBackInside) {
   const auto inside = helm.tick(ctx);
   EXPECT_EQ(inside.objectives, 1);
   EXPECT_DOUBLE_EQ(inside.course_deg, 90.0);
+}
+
+TEST(BhvOpRegion, ArmOnEntryIgnoresAStartOutsideUntilTheVehicleIsIn) {
+  OpRegionParams p = region(OpRegionMode::kAllStop);
+  p.arm_on_entry = true;
+  BhvOpRegion bhv("r", p);
+  Scene scene;
+  EXPECT_FALSE(scene.at(bhv, -5.0, 5.0).all_stop_reason);  // starts outside: not armed
+  EXPECT_FALSE(scene.at(bhv, 5.0, 5.0).all_stop_reason);   // enters: armed
+  EXPECT_TRUE(scene.at(bhv, 15.0, 5.0).all_stop_reason);   // leaves: all-stop
+  EXPECT_TRUE(bhv.latched());
 }
 
 }  // namespace

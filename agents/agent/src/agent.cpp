@@ -21,7 +21,9 @@ bool finite_all(std::initializer_list<double> values) {
   return true;
 }
 
-bool coordinate_ok(double v) { return std::abs(v) <= kMaxCoordinateM; }
+bool coordinate_ok(double v) {
+  return std::abs(v) <= kMaxCoordinateM;
+}
 
 }  // namespace
 
@@ -54,8 +56,8 @@ bool sanitize(const fleet::FleetMessage& message, RejectCounters& counters) {
     decltype(reject)& r;
     bool operator()(const fleet::TrajectoryPoint& m) const {
       if (!valid_vehicle_name(m.sender) || !valid_vehicle_name(m.recipient)) return r(c.bad_name);
-      if (!finite_all({m.x_m, m.y_m, m.seed_time_s, m.speed_mps, m.heading_deg,
-                       m.turn_rate_degps})) {
+      if (!finite_all(
+              {m.x_m, m.y_m, m.seed_time_s, m.speed_mps, m.heading_deg, m.turn_rate_degps})) {
         return r(c.non_finite);
       }
       if (!coordinate_ok(m.x_m) || !coordinate_ok(m.y_m) || m.speed_mps < 0.0 ||
@@ -214,8 +216,8 @@ void Agent::publish_periodic(double now_s, const NavInput& nav) {
   if (auto e = convoy_pd_->take_error_report(now_s)) fleet_.publish(*e);
   if (now_s - last_node_report_s_ >= params_.node_report_period_s) {
     last_node_report_s_ = now_s;
-    fleet_.publish(fleet::NodeReport{params_.name, nav.x_m, nav.y_m, nav.heading_deg,
-                                     nav.speed_mps, now_s, to_string(role_)});
+    fleet_.publish(fleet::NodeReport{params_.name, nav.x_m, nav.y_m, nav.heading_deg, nav.speed_mps,
+                                     now_s, to_string(role_)});
   }
   if (now_s - last_status_s_ >= params_.status_period_s) {
     last_status_s_ = now_s;
@@ -257,7 +259,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   }
   helm::HelmContext ctx;
   ctx.time_s = now_s;
-  ctx.nav = helm::OwnNav{nav.x_m, nav.y_m, nav.heading_deg, nav.speed_mps, nav.yaw_rate_degps,
+  ctx.nav = helm::OwnNav{nav.x_m,    nav.y_m, nav.heading_deg, nav.speed_mps, nav.yaw_rate_degps,
                          nav.stamp_s};
   ctx.contacts = &contact_list_;
   snapshot_.decision = helm_.tick(ctx);
@@ -268,7 +270,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   snapshot_.target = convoy_pd_->target();
   snapshot_.follower = convoy_pd_->follower();
   snapshot_.follow = params_.policy == behaviours::Policy::kBaseline ? baseline_->follow_state()
-                                                                      : convoy_pd_->follow_state();
+                                                                     : convoy_pd_->follow_state();
   snapshot_.route_complete = waypoint_->state() == helm::BehaviourState::kComplete;
 
   publish_periodic(now_s, nav);

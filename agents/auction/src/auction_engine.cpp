@@ -20,8 +20,7 @@ void AuctionEngine::on_task(const fleet::Task& task) {
   if (auctions_.count(task.task_id) != 0) return;  // a re-post
   Auction a;
   a.task = task;
-  const bool excluded =
-      std::find(task.chain.begin(), task.chain.end(), self_) != task.chain.end();
+  const bool excluded = std::find(task.chain.begin(), task.chain.end(), self_) != task.chain.end();
   a.bidding = !assigned_ && !excluded;
   auctions_.emplace(task.task_id, std::move(a));
 }

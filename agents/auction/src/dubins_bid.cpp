@@ -23,9 +23,8 @@ DubinsBid dubins_bid(double x_m, double y_m, double heading_deg, double target_x
   const double fx = std::sin(h);  // forward unit vector
   const double fy = std::cos(h);
   // Starboard unit vector is (cos h, -sin h). The target's side picks the circle.
-  const double side = ((target_x_m - px) * std::cos(h) - (target_y_m - py) * std::sin(h)) >= 0.0
-                          ? 1.0
-                          : -1.0;
+  const double side =
+      ((target_x_m - px) * std::cos(h) - (target_y_m - py) * std::sin(h)) >= 0.0 ? 1.0 : -1.0;
   const double nx = side * std::cos(h);
   const double ny = -side * std::sin(h);
   const double r = turn_radius_m;

@@ -44,9 +44,9 @@ helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
   if (target->stamp_s > last_report_stamp_s_) {
     last_report_stamp_s_ = target->stamp_s;
     speeds_.push_back({target->stamp_s, target->speed_mps});
-    if (markers_.empty() || std::hypot(target->x_m - markers_.back().x_m,
-                                       target->y_m - markers_.back().y_m) >=
-                                params_.inter_mark_range_m) {
+    if (markers_.empty() ||
+        std::hypot(target->x_m - markers_.back().x_m, target->y_m - markers_.back().y_m) >=
+            params_.inter_mark_range_m) {
       markers_.push_back({target->x_m, target->y_m});
     }
   }
@@ -63,8 +63,8 @@ helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
   const auto tail_length = [&] {
     double length = 0.0;
     for (std::size_t i = 1; i < markers_.size(); ++i) {
-      length += std::hypot(markers_[i].x_m - markers_[i - 1].x_m,
-                           markers_[i].y_m - markers_[i - 1].y_m);
+      length +=
+          std::hypot(markers_[i].x_m - markers_[i - 1].x_m, markers_[i].y_m - markers_[i - 1].y_m);
     }
     if (!markers_.empty()) {
       length += std::hypot(target->x_m - markers_.back().x_m, target->y_m - markers_.back().y_m);
@@ -77,8 +77,7 @@ helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
     const double d = std::hypot(aft.x_m - x, aft.y_m - y);
     bool remove = d <= params_.capture_range_m;
     if (!remove && d <= params_.slip_range_m) {
-      const double off =
-          wrap_deg_180(bearing_deg(aft.x_m - x, aft.y_m - y) - ctx.nav.heading_deg);
+      const double off = wrap_deg_180(bearing_deg(aft.x_m - x, aft.y_m - y) - ctx.nav.heading_deg);
       remove = std::abs(off) > 90.0;
     }
     if (!remove) remove = markers_.size() > 1 && tail_length() > params_.tail_length_max_m;

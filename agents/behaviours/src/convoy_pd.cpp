@@ -109,7 +109,8 @@ void BhvConvoyPd::tick_leader(const helm::HelmContext& ctx) {
     const double dt = ctx.time_s - last_tick_s_;
     if (dt > 0.0) {
       const double keep = std::exp(-dt / params_.turn_rate_time_constant_s);
-      turn_rate_filtered_degps_ = turn_rate_filtered_degps_ * keep + nav.yaw_rate_degps * (1.0 - keep);
+      turn_rate_filtered_degps_ =
+          turn_rate_filtered_degps_ * keep + nav.yaw_rate_degps * (1.0 - keep);
     }
     odometry_since_seed_m_ += std::hypot(nav.x_m - last_x_m_, nav.y_m - last_y_m_);
   }
@@ -175,13 +176,13 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
         fresh.push_back({e.rank, e.range_error_m, e.speed_error_mps});
       }
     }
-    follow_.desired_speed_mps = convoy_desired_speed_mps(
-        params_, follow_.range_along_m, follow_.speed_error_mps, rank_, fresh);
+    follow_.desired_speed_mps = convoy_desired_speed_mps(params_, follow_.range_along_m,
+                                                         follow_.speed_error_mps, rank_, fresh);
     follow_.desired_course_deg = bearing_deg(next.x_m - nav.x_m, next.y_m - nav.y_m);
   }
-  grid.set_coupled(helm::course_peak({follow_.desired_course_deg, 0.0,
-                                      params_.course_base_width_deg, 0.0}),
-                   helm::speed_peak({follow_.desired_speed_mps, 0.2, 1.0, 20.0}), 1.0, 1.0);
+  grid.set_coupled(
+      helm::course_peak({follow_.desired_course_deg, 0.0, params_.course_base_width_deg, 0.0}),
+      helm::speed_peak({follow_.desired_speed_mps, 0.2, 1.0, 20.0}), 1.0, 1.0);
   helm::BehaviourOutput out;
   out.has_objective = true;
   out.priority_weight = params_.priority;

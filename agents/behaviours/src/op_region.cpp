@@ -130,6 +130,10 @@ helm::BehaviourOutput BhvOpRegion::tick(const helm::HelmContext& ctx, helm::Util
   if (params_.polygon.empty()) return out;
   const double x = ctx.nav.x_m;
   const double y = ctx.nav.y_m;
+  if (!armed_) {
+    armed_ = !params_.arm_on_entry || (std::isfinite(x) && std::isfinite(y) && contains(x, y));
+    if (!armed_) return out;
+  }
 
   if (params_.mode == OpRegionMode::kAllStop) {
     if (!latched_reason_ && !contains(x, y)) latched_reason_ = outside_reason(x, y);

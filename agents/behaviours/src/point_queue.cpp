@@ -8,7 +8,9 @@ namespace convoy::behaviours {
 
 namespace {
 
-double dist(double ax, double ay, double bx, double by) { return std::hypot(ax - bx, ay - by); }
+double dist(double ax, double ay, double bx, double by) {
+  return std::hypot(ax - bx, ay - by);
+}
 
 double gap(const fleet::TrajectoryPoint& a, const fleet::TrajectoryPoint& b) {
   return dist(a.x_m, a.y_m, b.x_m, b.y_m);
@@ -29,8 +31,7 @@ void PointQueue::clear() {
   trail_length_m_ = 0.0;
 }
 
-std::vector<fleet::TrajectoryPoint> PointQueue::update(double x_m, double y_m,
-                                                       double heading_deg) {
+std::vector<fleet::TrajectoryPoint> PointQueue::update(double x_m, double y_m, double heading_deg) {
   std::vector<fleet::TrajectoryPoint> popped;
   while (!points_.empty()) {
     const fleet::TrajectoryPoint& p = points_.front();
@@ -58,8 +59,7 @@ double PointQueue::range_along_m(double x_m, double y_m, double target_x_m,
          dist(last.x_m, last.y_m, target_x_m, target_y_m);
 }
 
-std::size_t PointQueue::drop_lagging(double x_m, double y_m, double target_x_m,
-                                     double target_y_m) {
+std::size_t PointQueue::drop_lagging(double x_m, double y_m, double target_x_m, double target_y_m) {
   std::size_t dropped = 0;
   const double limit = geometry_.ideal_range_m + geometry_.max_lag_m;
   while (points_.size() > 1 && range_along_m(x_m, y_m, target_x_m, target_y_m) > limit) {

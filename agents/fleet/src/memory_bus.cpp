@@ -30,8 +30,7 @@ class MemoryBus::Port : public FleetPort {
   std::vector<FleetMessage> inbox_;
 };
 
-MemoryBus::MemoryBus(const CommsParams& params, std::uint64_t seed)
-    : params_(params), rng_(seed) {
+MemoryBus::MemoryBus(const CommsParams& params, std::uint64_t seed) : params_(params), rng_(seed) {
   params_.validate();
 }
 

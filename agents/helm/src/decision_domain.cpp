@@ -19,7 +19,9 @@ int course_index_of(double course_deg) {
   return static_cast<int>(i % kCourseCount);
 }
 
-void UtilityGrid::fill(float value) { std::fill(cells_.begin(), cells_.end(), value); }
+void UtilityGrid::fill(float value) {
+  std::fill(cells_.begin(), cells_.end(), value);
+}
 
 void UtilityGrid::set_coupled(const std::array<float, kCourseCount>& course_utility,
                               const std::array<float, kSpeedCount>& speed_utility,

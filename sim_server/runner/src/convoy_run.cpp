@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <memory>
 
 #include "convoy/agent/agent.h"
@@ -52,8 +52,7 @@ void add_vehicles(mission::MissionConfig& m, int count, std::uint64_t seed) {
 
 }  // namespace
 
-mission::MissionConfig apply_options(const mission::MissionConfig& mission,
-                                     const RunOptions& o) {
+mission::MissionConfig apply_options(const mission::MissionConfig& mission, const RunOptions& o) {
   mission::MissionConfig m = mission;
   if (o.policy) m.policy = *o.policy;
   if (o.seed) m.seed = *o.seed;
@@ -116,8 +115,7 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
 
   const double dt = hulls.dt_s();
   const int control_every = std::max(1, static_cast<int>(std::lround(m.control_period_s / dt)));
-  const int sample_every =
-      std::max(1, static_cast<int>(std::lround(options.sample_period_s / dt)));
+  const int sample_every = std::max(1, static_cast<int>(std::lround(options.sample_period_s / dt)));
   const long max_steps = std::lround(m.duration_s / dt);
   std::vector<metrics::VehicleTrack> tracks(m.vehicles.size());
   for (std::size_t i = 0; i < tracks.size(); ++i) tracks[i].name = m.vehicles[i].name;
@@ -128,8 +126,9 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
   for (; step <= max_steps; ++step) {
     const double t = static_cast<double>(step) * dt;
     if (step % control_every == 0) {
-      if (t >= m.task_time_s && (task_sent_s < 0.0 || (t - task_sent_s >= m.auction.rebid_period_s &&
-                                                       t < task.posted_s + m.auction.bid_window_s))) {
+      if (t >= m.task_time_s &&
+          (task_sent_s < 0.0 || (t - task_sent_s >= m.auction.rebid_period_s &&
+                                 t < task.posted_s + m.auction.bid_window_s))) {
         if (task_sent_s < 0.0) task.posted_s = t;
         task_sent_s = t;
         gs.publish(task);
@@ -139,14 +138,22 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
       for (std::size_t i = 0; i < agents.size(); ++i) {
         const hull::HullKinematics k = hulls.kinematics(i);
         const hull::HullState& s = hulls.state(i);
-        const agent::NavInput nav{s.x_m, s.y_m, k.heading_deg, k.speed_over_ground_mps,
-                                  k.yaw_rate_degps, t};
+        const agent::NavInput nav{
+            s.x_m, s.y_m, k.heading_deg, k.speed_over_ground_mps, k.yaw_rate_degps, t};
         const frontseat::ThrusterPair cmd = agents[i]->tick(t, nav);
         hulls.set_command(i, {cmd.left_pct, cmd.right_pct});
         if (route_done_s < 0.0 && agents[i]->snapshot().route_complete) route_done_s = t;
         if (std::getenv("CONVOY_DEBUG") && step % 1000 == 0) {
           const auto& sn = agents[i]->snapshot();
-          std::fprintf(stderr, "t=%.0f %s role=%s tgt=%s fol=%s rank=%d q=%zu valid=%d range=%.1f ud=%.2f dec=%.0f/%.1f stop=%d %s fs=%s\n", t, agents[i]->name().c_str(), agent::to_string(sn.role), sn.target.c_str(), sn.follower.c_str(), sn.rank, sn.follow.queue_length, sn.follow.valid, sn.follow.range_along_m, sn.follow.desired_speed_mps, sn.decision.course_deg, sn.decision.speed_mps, sn.decision.all_stop, sn.decision.all_stop_reason.c_str(), frontseat::to_string(sn.frontseat.status));
+          std::fprintf(stderr,
+                       "t=%.0f %s role=%s tgt=%s fol=%s rank=%d q=%zu valid=%d range=%.1f ud=%.2f "
+                       "dec=%.0f/%.1f stop=%d %s fs=%s\n",
+                       t, agents[i]->name().c_str(), agent::to_string(sn.role), sn.target.c_str(),
+                       sn.follower.c_str(), sn.rank, sn.follow.queue_length, sn.follow.valid,
+                       sn.follow.range_along_m, sn.follow.desired_speed_mps, sn.decision.course_deg,
+                       sn.decision.speed_mps, sn.decision.all_stop,
+                       sn.decision.all_stop_reason.c_str(),
+                       frontseat::to_string(sn.frontseat.status));
         }
       }
     }
@@ -191,9 +198,8 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
   if (r.chain.size() >= 2 && !r.tracks.front().samples.empty()) {
     metrics::MetricsParams mp;
     mp.ideal_range_m = r.ideal_range_m;
-    const std::vector<metrics::VehicleTrack> ordered(r.tracks.begin(),
-                                                     r.tracks.begin() +
-                                                         static_cast<std::ptrdiff_t>(r.chain.size()));
+    const std::vector<metrics::VehicleTrack> ordered(
+        r.tracks.begin(), r.tracks.begin() + static_cast<std::ptrdiff_t>(r.chain.size()));
     r.metrics = metrics::compute_convoy_metrics(ordered, mp);
   }
   r.bus = bus.counters();

@@ -33,10 +33,10 @@ struct Pose {
 /// What this vehicle won.
 struct Assignment {
   bool leader = false;
-  std::string target;               ///< followers: the vehicle ahead
-  int rank = 0;                     ///< 0 leader, k follower
-  std::vector<std::string> chain;   ///< convoy order up to and including this vehicle
-  fleet::Task task;                 ///< the task won (the route, for the leader)
+  std::string target;              ///< followers: the vehicle ahead
+  int rank = 0;                    ///< 0 leader, k follower
+  std::vector<std::string> chain;  ///< convoy order up to and including this vehicle
+  fleet::Task task;                ///< the task won (the route, for the leader)
 };
 
 class AuctionEngine {

@@ -10,8 +10,8 @@
 //   contact range <= full_stop          -> 0
 //   convoy range  <= slower             -> lead * (range - full_stop) / (slower - full_stop)
 //   convoy range  <= faster             -> lead
-//   convoy range  <= full_lag           -> lead + lag_delta * (range - faster) / (full_lag - faster)
-//   otherwise                           -> lead + lag_delta
+//   convoy range  <= full_lag           -> lead + lag_delta * (range - faster) / (full_lag -
+//   faster) otherwise                           -> lead + lag_delta
 
 #include <deque>
 #include <string>

@@ -3,7 +3,8 @@
 // III), as pure functions of plain numbers.
 //
 //   u_d = u_n + (kp1 + kp2 |r_e|) r_e + (kd1 + kd2 |u_e|) u_e
-//         + sum_lead (kpc_lead r_e,q + kdc_lead u_e,q) - sum_trail (kpc_trail r_e,q + kdc_trail u_e,q)
+//         + sum_lead (kpc_lead r_e,q + kdc_lead u_e,q) - sum_trail (kpc_trail r_e,q + kdc_trail
+//         u_e,q)
 //
 // r_e = range along the trail to the target - r_d (positive: lagging); u_e = the leader's speed
 // embedded in the next point - own speed. Case II sums only the direct neighbours (k-1 and

@@ -22,6 +22,8 @@ bool point_in_convex_polygon(const std::vector<Point2>& polygon, double x_m, dou
 Point2 closest_point_on_boundary(const std::vector<Point2>& polygon, double x_m, double y_m);
 
 /// The guardrail. An empty polygon means no region: the behaviour never speaks.
+/// With arm_on_entry (the default) nothing is enforced until the first tick the vehicle is
+/// inside the region; without it the region is enforced from the first tick.
 /// - kAllStop: the first tick with ownship outside (a non-finite position counts as outside)
 ///   latches the all-stop; from then on every tick returns all_stop_reason
 ///   "outside operating region at (x, y)" (the position where it was found outside, 1 decimal)
@@ -54,6 +56,7 @@ class BhvOpRegion : public helm::Behaviour {
  private:
   OpRegionParams params_;
   std::optional<std::string> latched_reason_;
+  bool armed_ = false;  ///< with arm_on_entry: set on the first tick inside the region
 };
 
 }  // namespace convoy::behaviours

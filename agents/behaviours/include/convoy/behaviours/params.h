@@ -14,8 +14,8 @@ namespace convoy::behaviours {
 using convoy::Point2;
 
 struct WaypointParams {
-  std::vector<Point2> points;     ///< the circuit (a closed polygon when laps > 1)
-  int laps = 1;                   ///< times round the polygon; 1 = visit the points once
+  std::vector<Point2> points;  ///< the circuit (a closed polygon when laps > 1)
+  int laps = 1;                ///< times round the polygon; 1 = visit the points once
   double speed_mps = 1.2;
   double capture_radius_m = 3.0;  ///< a waypoint is reached inside this radius
   double slip_radius_m = 8.0;     ///< ... or inside this one once the range starts to grow
@@ -29,24 +29,24 @@ enum class Policy { kBaseline, kPd, kPdPsc };
 const char* to_string(Policy policy);
 
 struct ConvoyPdParams {
-  double nominal_speed_mps = 1.2;    ///< u_n
+  double nominal_speed_mps = 1.2;  ///< u_n
   double max_speed_mps = 1.5;
-  double ideal_range_m = 7.0;        ///< r_d
-  double point_spacing_m = 1.0;      ///< Delta r: the leader seeds a point per this odometry
-  double full_stop_range_m = 3.0;    ///< speed 0 at or inside this range along the trail
-  double capture_range_m = 2.0;      ///< pop the next point inside this
-  double slip_range_m = 10.0;        ///< ... or inside this and more than 90 deg off heading
-  double max_lag_m = 20.0;           ///< drop old points when range > r_d + this
-  double kp1 = 0.1;                  ///< Eq. 2 gains
+  double ideal_range_m = 7.0;      ///< r_d
+  double point_spacing_m = 1.0;    ///< Delta r: the leader seeds a point per this odometry
+  double full_stop_range_m = 3.0;  ///< speed 0 at or inside this range along the trail
+  double capture_range_m = 2.0;    ///< pop the next point inside this
+  double slip_range_m = 10.0;      ///< ... or inside this and more than 90 deg off heading
+  double max_lag_m = 20.0;         ///< drop old points when range > r_d + this
+  double kp1 = 0.1;                ///< Eq. 2 gains
   double kp2 = 0.0;
   double kd1 = 0.1;
   double kd2 = 0.0;
   // Partial state coupling (Eq. 3 case II: direct neighbours; Eq. 4 case III: all).
   bool coupling = false;
-  int coupling_case = 2;             ///< 2 or 3
-  double kpc_lead = 0.0;             ///< leading-neighbour gains (the paper set them to 0)
+  int coupling_case = 2;  ///< 2 or 3
+  double kpc_lead = 0.0;  ///< leading-neighbour gains (the paper set them to 0)
   double kdc_lead = 0.0;
-  double kpc_trail = 0.05;           ///< trailing-neighbour gains
+  double kpc_trail = 0.05;  ///< trailing-neighbour gains
   double kdc_trail = 0.0;
   double neighbour_timeout_s = 3.0;  ///< neighbour errors older than this are ignored
   double error_publish_period_s = 0.5;
@@ -64,8 +64,8 @@ struct BaselineParams {
   double faster_range_m = 10.0;
   double full_lag_range_m = 45.0;
   double lag_speed_delta_mps = 0.75;
-  double lead_speed_window_s = 2.0;   ///< the leader's speed is averaged over this
-  double inter_mark_range_m = 3.0;    ///< drop a marker when the target is this far from the newest
+  double lead_speed_window_s = 2.0;  ///< the leader's speed is averaged over this
+  double inter_mark_range_m = 3.0;   ///< drop a marker when the target is this far from the newest
   double capture_range_m = 3.0;
   double slip_range_m = 15.0;
   double tail_length_max_m = 10.0;
@@ -95,7 +95,7 @@ struct OpRegionParams {
   /// Enforce the region only once the vehicle has first been inside it (MOOS-IvP's
   /// trigger_on_poly_entry): the paper's start area lies on the region's edge.
   bool arm_on_entry = true;
-  double priority = 300.0;      ///< weight of the recover objective
+  double priority = 300.0;  ///< weight of the recover objective
   void validate(const std::string& prefix = "op_region") const;
 };
 

@@ -8,10 +8,10 @@
 namespace convoy::fleet {
 
 struct CommsParams {
-  double drop_fraction = 0.0;     ///< in [0, 1): fraction of messages dropped per recipient
-  double latency_s = 0.0;         ///< delivery delay in sim seconds
-  double range_m = 0.0;           ///< messages beyond this range are blocked; 0 = unlimited
-  double critical_range_m = 30.0; ///< inside this range nothing is dropped
+  double drop_fraction = 0.0;      ///< in [0, 1): fraction of messages dropped per recipient
+  double latency_s = 0.0;          ///< delivery delay in sim seconds
+  double range_m = 0.0;            ///< messages beyond this range are blocked; 0 = unlimited
+  double critical_range_m = 30.0;  ///< inside this range nothing is dropped
   void validate(const std::string& prefix = "comms") const;
 };
 

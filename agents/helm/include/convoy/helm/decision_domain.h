@@ -14,8 +14,12 @@ inline constexpr double kSpeedStepMps = 0.1;
 inline constexpr double kMaxSpeedMps = 2.0;
 inline constexpr std::size_t kCellCount = kCourseCount * kSpeedCount;
 
-constexpr double course_of(int course_index) { return static_cast<double>(course_index); }
-constexpr double speed_of(int speed_index) { return kSpeedStepMps * speed_index; }
+constexpr double course_of(int course_index) {
+  return static_cast<double>(course_index);
+}
+constexpr double speed_of(int speed_index) {
+  return kSpeedStepMps * speed_index;
+}
 /// Nearest speed index for a speed (clamped to the domain).
 int speed_index_of(double speed_mps);
 /// Nearest course index for a compass course (wrapped).
