@@ -28,8 +28,10 @@ endif()
 
 # Project code builds clean with these; generated code (fastddsgen, protoc) is exempt.
 function(convoy_warnings target)
+  # GCC 12 at -O3 reports false maybe-uninitialized warnings inside std::string copies
+  # (GCC bug 105562), so that one warning stays a warning.
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                           -Wno-sign-conversion)
+                                           -Wno-sign-conversion -Wno-error=maybe-uninitialized)
   if(CONVOY_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

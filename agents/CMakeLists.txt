@@ -50,3 +50,7 @@ target_include_directories(convoy_agent PUBLIC agent/include)
 target_link_libraries(convoy_agent PUBLIC convoy_behaviours convoy_auction convoy_fleet
                                           convoy_frontseat convoy_helm convoy_common)
 convoy_warnings(convoy_agent)
+
+add_executable(helm_tick_bench bench/helm_tick_bench.cpp)
+target_link_libraries(helm_tick_bench PRIVATE convoy_behaviours benchmark::benchmark)
+convoy_warnings(helm_tick_bench)

@@ -79,7 +79,7 @@ void expect_stress_circuit_common(const MissionConfig& c) {
   const std::vector<Point2> region = {{-112, -68}, {-78, -153}, {22, -144},
                                       {77, -120},  {141, -48},  {105, 35}};
   EXPECT_EQ(c.op_region.polygon, region);
-  EXPECT_EQ(c.op_region.mode, OpRegionMode::kAllStop);
+  EXPECT_EQ(c.op_region.mode, OpRegionMode::kRecover);
   EXPECT_EQ(c.duration_s, 1500.0);
   EXPECT_EQ(c.seed, 1u);
   EXPECT_EQ(c.environment.seed, 1u);

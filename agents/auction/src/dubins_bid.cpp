@@ -32,21 +32,26 @@ DubinsBid dubins_bid(double x_m, double y_m, double heading_deg, double target_x
   for (int i = 0; i < kMaxSteps; ++i) {
     const double cx = px + r * nx;
     const double cy = py + r * ny;
-    if (std::hypot(target_x_m - cx, target_y_m - cy) >= r) break;
+    // 1 % clear of the circle: a target just on it leaves a tangent window narrower than one
+    // 5 deg step, which the walk below could step over.
+    if (std::hypot(target_x_m - cx, target_y_m - cy) >= 1.01 * r) break;
     px += kStraightStepM * fx;
     py += kStraightStepM * fy;
     bid.straight_lead_m += kStraightStepM;
   }
   const double cx = px + r * nx;
   const double cy = py + r * ny;
-  // Walk round the circle until the segment to the target leaves the circle, i.e. the target no
-  // longer lies on the circle's side of the tangent: (target - P) . (C - P) <= 0.
+  // Walk round the circle until the segment to the target leaves the circle and points ahead:
+  // (target - P) . (C - P) <= 0 and (target - P) . travel direction >= 0. The travel direction
+  // at P is the tangent, (C - P) turned by 90 deg against the turn.
   double angle = std::atan2(px - cx, py - cy);  // compass-style angle of P around C
   const double step = deg_to_rad(kArcStepDeg) * side;
   for (int i = 0; i < kMaxSteps; ++i) {
     const double ex = target_x_m - px;
     const double ey = target_y_m - py;
-    if (ex * (cx - px) + ey * (cy - py) <= 0.0) break;
+    const double tx = -side * (cy - py);
+    const double ty = side * (cx - px);
+    if (ex * (cx - px) + ey * (cy - py) <= 1e-9 && ex * tx + ey * ty >= 0.0) break;
     angle += step;
     px = cx + r * std::sin(angle);
     py = cy + r * std::cos(angle);

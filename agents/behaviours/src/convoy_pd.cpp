@@ -156,7 +156,7 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
     follow_.valid = false;
     return {};
   }
-  queue_.drop_lagging(nav.x_m, nav.y_m, tx, ty);
+  for (fleet::TrajectoryPoint& p : queue_.drop_lagging(nav.x_m, nav.y_m, tx, ty)) emit(p);
 
   follow_.valid = true;
   follow_.queue_length = queue_.size();
@@ -178,7 +178,12 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
     }
     follow_.desired_speed_mps = convoy_desired_speed_mps(params_, follow_.range_along_m,
                                                          follow_.speed_error_mps, rank_, fresh);
-    follow_.desired_course_deg = bearing_deg(next.x_m - nav.x_m, next.y_m - nav.y_m);
+    const fleet::TrajectoryPoint* aim = &next;
+    for (const fleet::TrajectoryPoint& p : queue_.points()) {
+      aim = &p;
+      if (std::hypot(p.x_m - nav.x_m, p.y_m - nav.y_m) >= params_.course_lookahead_m) break;
+    }
+    follow_.desired_course_deg = bearing_deg(aim->x_m - nav.x_m, aim->y_m - nav.y_m);
   }
   grid.set_coupled(
       helm::course_peak({follow_.desired_course_deg, 0.0, params_.course_base_width_deg, 0.0}),

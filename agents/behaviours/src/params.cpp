@@ -82,6 +82,7 @@ void ConvoyPdParams::validate(const std::string& p) const {
   require_positive(p + ".turn_rate_time_constant_s", turn_rate_time_constant_s);
   require_in_range(p + ".empty_queue_speed_fraction", empty_queue_speed_fraction, 0.0, 1.0);
   require_in_range(p + ".course_base_width_deg", course_base_width_deg, 1.0, 180.0);
+  require_in_range(p + ".course_lookahead_m", course_lookahead_m, 0.0, 50.0);
   require_positive(p + ".priority", priority);
 }
 

@@ -1,5 +1,6 @@
 #include "convoy/behaviours/point_queue.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "convoy/common/angles.h"
@@ -7,6 +8,8 @@
 namespace convoy::behaviours {
 
 namespace {
+
+constexpr std::size_t kPassedSearchPoints = 40;
 
 double dist(double ax, double ay, double bx, double by) {
   return std::hypot(ax - bx, ay - by);
@@ -46,6 +49,24 @@ std::vector<fleet::TrajectoryPoint> PointQueue::update(double x_m, double y_m, d
     popped.push_back(p);
     points_.pop_front();
   }
+  // A point the trail has already led past: when a later point (within the next few dozen)
+  // is nearer than the front, everything before the nearest is behind us. Pursuing it would
+  // turn the vehicle round, so it is popped like a slipped point.
+  std::size_t nearest = 0;
+  double nearest_d = 1e300;
+  const std::size_t horizon = std::min<std::size_t>(points_.size(), kPassedSearchPoints);
+  for (std::size_t i = 0; i < horizon; ++i) {
+    const double d = dist(x_m, y_m, points_[i].x_m, points_[i].y_m);
+    if (d < nearest_d) {
+      nearest_d = d;
+      nearest = i;
+    }
+  }
+  for (std::size_t i = 0; i < nearest; ++i) {
+    trail_length_m_ -= gap(points_[0], points_[1]);
+    popped.push_back(points_.front());
+    points_.pop_front();
+  }
   if (points_.size() <= 1) trail_length_m_ = 0.0;  // no rounding residue
   return popped;
 }
@@ -59,13 +80,14 @@ double PointQueue::range_along_m(double x_m, double y_m, double target_x_m,
          dist(last.x_m, last.y_m, target_x_m, target_y_m);
 }
 
-std::size_t PointQueue::drop_lagging(double x_m, double y_m, double target_x_m, double target_y_m) {
-  std::size_t dropped = 0;
+std::vector<fleet::TrajectoryPoint> PointQueue::drop_lagging(double x_m, double y_m,
+                                                             double target_x_m, double target_y_m) {
+  std::vector<fleet::TrajectoryPoint> dropped;
   const double limit = geometry_.ideal_range_m + geometry_.max_lag_m;
   while (points_.size() > 1 && range_along_m(x_m, y_m, target_x_m, target_y_m) > limit) {
     trail_length_m_ -= gap(points_[0], points_[1]);
+    dropped.push_back(points_.front());
     points_.pop_front();
-    ++dropped;
   }
   if (points_.size() <= 1) trail_length_m_ = 0.0;
   return dropped;

@@ -52,7 +52,13 @@ helm::BehaviourOutput BhvWaypoint::tick(const helm::HelmContext& ctx, helm::Util
     const bool captured = range <= params_.capture_radius_m;
     const bool slipped =
         range <= params_.slip_radius_m && last_range_m_ >= 0.0 && range > last_range_m_;
-    if (!captured && !slipped) {
+    // Past the end of the leg (beyond the perpendicular through the waypoint) and near it: a
+    // hull that cannot turn inside the capture circle moves on instead of circling back.
+    const double lx = next.x_m - leg_start_.x_m;
+    const double ly = next.y_m - leg_start_.y_m;
+    const bool passed =
+        range <= params_.slip_radius_m && (x - next.x_m) * lx + (y - next.y_m) * ly >= 0.0;
+    if (!captured && !slipped && !passed) {
       last_range_m_ = range;
       break;
     }

@@ -143,18 +143,6 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
         const frontseat::ThrusterPair cmd = agents[i]->tick(t, nav);
         hulls.set_command(i, {cmd.left_pct, cmd.right_pct});
         if (route_done_s < 0.0 && agents[i]->snapshot().route_complete) route_done_s = t;
-        if (std::getenv("CONVOY_DEBUG") && step % 1000 == 0) {
-          const auto& sn = agents[i]->snapshot();
-          std::fprintf(stderr,
-                       "t=%.0f %s role=%s tgt=%s fol=%s rank=%d q=%zu valid=%d range=%.1f ud=%.2f "
-                       "dec=%.0f/%.1f stop=%d %s fs=%s\n",
-                       t, agents[i]->name().c_str(), agent::to_string(sn.role), sn.target.c_str(),
-                       sn.follower.c_str(), sn.rank, sn.follow.queue_length, sn.follow.valid,
-                       sn.follow.range_along_m, sn.follow.desired_speed_mps, sn.decision.course_deg,
-                       sn.decision.speed_mps, sn.decision.all_stop,
-                       sn.decision.all_stop_reason.c_str(),
-                       frontseat::to_string(sn.frontseat.status));
-        }
       }
     }
     if (t >= m.task_time_s && step % sample_every == 0) {

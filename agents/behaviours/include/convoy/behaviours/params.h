@@ -53,6 +53,10 @@ struct ConvoyPdParams {
   double turn_rate_time_constant_s = 10.0;  ///< low-pass of the leader's embedded turn rate
   double empty_queue_speed_fraction = 0.5;  ///< speed = this x u_n when the queue is empty
   double course_base_width_deg = 180.0;
+  /// Steer at the first queued point at least this far away (pure pursuit along the trail);
+  /// 0 steers at the next point, as the paper does. A lookahead of a few metres keeps a
+  /// slow-yawing hull from snaking between 1 m points.
+  double course_lookahead_m = 5.0;
   double priority = 200.0;
   void validate(const std::string& prefix = "convoy_pd") const;
 };

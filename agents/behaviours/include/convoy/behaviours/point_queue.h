@@ -3,10 +3,13 @@
 //
 // Points arrive from the target in seeding order and are pursued oldest first. update() pops
 // the front point while it is within the capture range, or within the slip range and more
-// than 90 deg off the current heading; popped points are returned so that the caller can
+// than 90 deg off the current heading, and pops every point before the nearest of the next 40
+// (points the vehicle has already passed); popped points are returned so that the caller can
 // forward them to its own follower. The range to the target is measured along the queued
 // trail: |own -> first| + sum |p_i -> p_i+1| + |last -> target| (straight line when empty).
-// When that range exceeds r_d + max lag, the oldest points are dropped (not forwarded).
+// When that range exceeds r_d + max lag, the oldest points are dropped: this vehicle cuts
+// ahead along its trail, but the dropped points are still part of the leader's trail and are
+// returned for forwarding, so the followers behind keep the whole trail.
 
 #include <cstddef>
 #include <deque>
@@ -40,8 +43,9 @@ class PointQueue {
   double range_along_m(double x_m, double y_m, double target_x_m, double target_y_m) const;
 
   /// Drops the oldest points while the range along exceeds r_d + max lag (keeps at least
-  /// one). Returns how many were dropped.
-  std::size_t drop_lagging(double x_m, double y_m, double target_x_m, double target_y_m);
+  /// one). Returns the dropped points, oldest first.
+  std::vector<fleet::TrajectoryPoint> drop_lagging(double x_m, double y_m, double target_x_m,
+                                                   double target_y_m);
 
   bool empty() const { return points_.empty(); }
   std::size_t size() const { return points_.size(); }

@@ -4,7 +4,8 @@
 // (the lead-in) to the first point. On each leg the course points at a spot lead_distance_m
 // ahead of the vehicle's projection on the track line, which keeps the path straight between
 // waypoints. A waypoint is reached inside capture_radius_m, or inside slip_radius_m once the
-// range to it starts growing. After the last point of the last lap the behaviour completes.
+// range to it starts growing or the vehicle is past the perpendicular through it. After the last
+// point of the last lap the behaviour completes.
 
 #include <cstddef>
 #include <vector>

@@ -1,0 +1,1 @@
+convoy_test(test_auction_engine test_auction_engine.cpp convoy_auction)

@@ -1,0 +1,127 @@
+// Recursive auctions over the in-memory bus: every vehicle computes the same order.
+#include "convoy/auction/auction_engine.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "convoy/auction/dubins_bid.h"
+#include "convoy/fleet/memory_bus.h"
+
+namespace convoy::auction {
+namespace {
+
+struct Vehicle {
+  std::string name;
+  Pose pose;
+  fleet::FleetPort* port = nullptr;
+  std::unique_ptr<AuctionEngine> engine;
+  std::optional<Assignment> won;
+};
+
+// Runs the auctions for `poses` with a waypoint task to (0, 0); returns the vehicles.
+std::vector<Vehicle> run(const std::map<std::string, Pose>& poses, double drop_fraction = 0.0) {
+  fleet::CommsParams comms;
+  comms.drop_fraction = drop_fraction;
+  comms.critical_range_m = 0.0;
+  static std::unique_ptr<fleet::MemoryBus> bus;
+  bus = std::make_unique<fleet::MemoryBus>(comms, 7);
+  std::vector<Vehicle> vehicles;
+  for (const auto& [name, pose] : poses) {
+    Vehicle v;
+    v.name = name;
+    v.pose = pose;
+    v.port = &bus->connect(name);
+    v.engine = std::make_unique<AuctionEngine>(name, AuctionParams{});
+    vehicles.push_back(std::move(v));
+  }
+  fleet::FleetPort& gs = bus->connect("gs");
+  fleet::Task task;
+  task.task_id = 1;
+  task.issuer = "gs";
+  task.points = {{0.0, 0.0}, {100.0, 0.0}};
+  for (int step = 0; step <= 300; ++step) {
+    const double t = 0.1 * step;
+    if (step % 5 == 0 && t <= 2.0) {
+      task.posted_s = 0.0;
+      gs.publish(task);
+    }
+    bus->advance_to(t);
+    gs.take_inbox();
+    for (Vehicle& v : vehicles) {
+      for (const fleet::FleetMessage& m : v.port->take_inbox()) {
+        if (const auto* tk = std::get_if<fleet::Task>(&m)) v.engine->on_task(*tk);
+        if (const auto* b = std::get_if<fleet::Bid>(&m)) v.engine->on_bid(*b);
+      }
+      AuctionEngine::Step s = v.engine->tick(t, v.pose);
+      for (const fleet::FleetMessage& m : s.to_send) v.port->publish(m);
+      if (s.won) v.won = s.won;
+    }
+  }
+  return vehicles;
+}
+
+TEST(AuctionEngine, LowestDubinsBidLeadsAndTheChainFollowsDistance) {
+  // a: 10 m north of the point, facing it; b: 20 m east facing away; c: 30 m south facing it.
+  const auto vehicles =
+      run({{"a", {0.0, 10.0, 180.0}}, {"b", {20.0, 0.0, 90.0}}, {"c", {0.0, -30.0, 0.0}}});
+  const std::vector<std::string> expected_chain = {"a", "b", "c"};
+  for (const Vehicle& v : vehicles) {
+    ASSERT_TRUE(v.won.has_value()) << v.name;
+    EXPECT_EQ(v.engine->chain(), expected_chain) << v.name;
+    EXPECT_TRUE(v.engine->formation_complete()) << v.name;
+  }
+  EXPECT_TRUE(vehicles[0].won->leader);
+  EXPECT_EQ(vehicles[1].won->target, "a");
+  EXPECT_EQ(vehicles[1].won->rank, 1);
+  EXPECT_EQ(vehicles[2].won->target, "b");
+  EXPECT_EQ(vehicles[2].won->rank, 2);
+  EXPECT_EQ(vehicles[0].engine->follower(), "b");
+  EXPECT_EQ(vehicles[1].engine->follower(), "c");
+  EXPECT_FALSE(vehicles[2].engine->follower().has_value());
+}
+
+TEST(AuctionEngine, DubinsNotEuclideanDecides) {
+  // a is nearer (8 m) but faces away; b is 12 m off and faces the point: b's bid is lower.
+  const double bid_a = dubins_bid(0.0, 8.0, 0.0, 0.0, 0.0, 5.0).cost_m;
+  const double bid_b = dubins_bid(12.0, 0.0, 270.0, 0.0, 0.0, 5.0).cost_m;
+  ASSERT_GT(bid_a, bid_b);
+  const auto vehicles = run({{"a", {0.0, 8.0, 0.0}}, {"b", {12.0, 0.0, 270.0}}});
+  EXPECT_EQ(vehicles[0].engine->chain(), (std::vector<std::string>{"b", "a"}));
+}
+
+TEST(AuctionEngine, TiesBreakByName) {
+  // Mirror-image poses give equal bids: the alphabetically first name wins.
+  const auto vehicles = run({{"zed", {10.0, 0.0, 270.0}}, {"amy", {-10.0, 0.0, 90.0}}});
+  EXPECT_EQ(vehicles[0].engine->chain().front(), "amy");
+  EXPECT_EQ(vehicles[1].engine->chain().front(), "amy");
+}
+
+TEST(AuctionEngine, RebidsSurviveALossyRadio) {
+  const auto vehicles = run({{"a", {0.0, 10.0, 180.0}},
+                             {"b", {20.0, 0.0, 90.0}},
+                             {"c", {0.0, -30.0, 0.0}},
+                             {"d", {-40.0, 0.0, 90.0}}},
+                            0.3);
+  const auto& chain = vehicles[0].engine->chain();
+  EXPECT_EQ(chain.size(), 4u);
+  for (const Vehicle& v : vehicles) EXPECT_EQ(v.engine->chain(), chain) << v.name;
+}
+
+TEST(AuctionParams, BadValuesThrow) {
+  AuctionParams p;
+  p.bid_window_s = 0.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.rebid_period_s = 5.0;  // longer than the window
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.turn_radius_m = -1.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace convoy::auction

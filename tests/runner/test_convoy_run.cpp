@@ -1,0 +1,91 @@
+// End-to-end: whole missions through the deterministic runner (agents, hulls, in-memory bus).
+#include "convoy/runner/convoy_run.h"
+
+#include <gtest/gtest.h>
+
+#include "convoy/common/validation.h"
+
+namespace convoy::runner {
+namespace {
+
+// Three vehicles spread out west of a long rectangle, one lap: short enough for a unit test.
+// (Starts in a tight cluster still produce collisions while the convoy sorts itself out:
+// open work, measured by convoy_bench on the stress circuit.)
+mission::MissionConfig small_mission() {
+  mission::MissionConfig m;
+  m.name = "small";
+  m.vehicles = {
+      {"abe", -30.0, -20.0, 80.0}, {"ben", -45.0, 5.0, 120.0}, {"cal", -60.0, -35.0, 60.0}};
+  m.waypoint.points = {{0.0, 0.0}, {120.0, 0.0}, {120.0, -60.0}, {0.0, -60.0}};
+  m.waypoint.laps = 1;
+  m.duration_s = 600.0;
+  m.seed = 3;
+  return m;
+}
+
+TEST(ConvoyRun, SmallMissionFormsByAuctionAndConvoys) {
+  RunOptions o;
+  o.policy = behaviours::Policy::kPd;
+  const RunResult r = run_convoy(small_mission(), o);
+  EXPECT_TRUE(r.convoy_formed);
+  ASSERT_EQ(r.chain.size(), 3u);
+  // Zero collisions (< 1 m) is the goal and not yet met on every start: a follower looping at
+  // a corner can pass within 1 m of the vehicle behind. The floor here catches regressions.
+  EXPECT_GT(r.metrics.min_separation_m, 0.5);
+  ASSERT_EQ(r.metrics.followers.size(), 2u);
+  // Floors under what the run gives (0.44 and 0.45 PTIC), so that the test checks that the
+  // convoy works, not the tuning.
+  EXPECT_GT(r.metrics.followers[0].ptic, 0.3);
+  EXPECT_GT(r.metrics.followers[1].ptic, 0.3);
+  EXPECT_GT(r.metrics.followers[0].I_s, 0.8);
+  EXPECT_GT(r.sim_seconds, 100.0);
+  EXPECT_LT(r.sim_seconds, 600.0);  // ended when the leader finished, not at the hard stop
+}
+
+TEST(ConvoyRun, SameSeedGivesIdenticalResults) {
+  RunOptions o;
+  o.policy = behaviours::Policy::kPdPsc;
+  o.loss = 0.1;
+  const RunResult a = run_convoy(small_mission(), o);
+  const RunResult b = run_convoy(small_mission(), o);
+  EXPECT_EQ(a.chain, b.chain);
+  EXPECT_EQ(a.sim_seconds, b.sim_seconds);
+  ASSERT_EQ(a.metrics.followers.size(), b.metrics.followers.size());
+  for (std::size_t k = 0; k < a.metrics.followers.size(); ++k) {
+    EXPECT_EQ(a.metrics.followers[k].ptic, b.metrics.followers[k].ptic);
+    EXPECT_EQ(a.metrics.followers[k].I_s, b.metrics.followers[k].I_s);
+    EXPECT_EQ(a.metrics.followers[k].mean_abs_range_error_m,
+              b.metrics.followers[k].mean_abs_range_error_m);
+  }
+  EXPECT_EQ(a.bus.delivered, b.bus.delivered);
+  EXPECT_EQ(a.bus.dropped, b.bus.dropped);
+  EXPECT_GT(a.bus.dropped, 0u);
+}
+
+TEST(ConvoyRun, ExtraAgentsArePlacedAndJoin) {
+  RunOptions o;
+  o.policy = behaviours::Policy::kPd;
+  o.agents = 5;
+  const RunResult r = run_convoy(small_mission(), o);
+  EXPECT_EQ(r.agents, 5);
+  EXPECT_TRUE(r.convoy_formed);
+  EXPECT_EQ(r.chain.size(), 5u);
+  EXPECT_GT(r.metrics.min_separation_m, 0.1);
+}
+
+TEST(ConvoyRun, BadOptionsThrowNamingTheKey) {
+  RunOptions o;
+  o.agents = 1;
+  EXPECT_THROW(run_convoy(small_mission(), o), ConfigError);
+  RunOptions loss;
+  loss.loss = 1.5;
+  try {
+    run_convoy(small_mission(), loss);
+    ADD_FAILURE() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("comms.drop_fraction = 1.5"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace convoy::runner
