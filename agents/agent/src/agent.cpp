@@ -128,7 +128,7 @@ bool sanitize(const fleet::FleetMessage& message, RejectCounters& counters) {
 
 void AgentParams::validate() const {
   if (!valid_vehicle_name(name)) {
-    throw ConfigError("agent.name = \"" + name + "\": must be 1-64 of [A-Za-z0-9_-]");
+    throw ConfigError("agent.name = " + quote_value(name) + ": must be 1-64 of [A-Za-z0-9_-]");
   }
   waypoint.validate();
   convoy_pd.validate();

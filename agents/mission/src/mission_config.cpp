@@ -12,20 +12,8 @@ namespace {
 constexpr double kMaxDurationS = 24.0 * 3600.0;
 constexpr double kMaxCoordinateM = 1e6;
 
-// The value as error messages show a string: quoted, non-printable bytes escaped.
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte >= 0x7f || c == '"' || c == '\\') {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(byte));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+std::string quoted(std::string_view text) {
+  return quote_value(text);
 }
 
 [[noreturn]] void fail_name(const std::string& key, const std::string& name,

@@ -27,21 +27,8 @@ using google::protobuf::Message;
 using google::protobuf::RepeatedPtrField;
 using google::protobuf::TextFormat;
 
-// The value as error messages show a string: quoted, non-printable bytes escaped, so that a
-// message stays on one line.
 std::string quoted(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte >= 0x7f || c == '"' || c == '\\') {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(byte));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+  return quote_value(text);
 }
 
 bool is_space(char c) {

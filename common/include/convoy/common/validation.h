@@ -18,6 +18,10 @@ class ConfigError : public std::invalid_argument {
 /// Formats a double the way error messages show it (shortest round-trip form, "nan", "inf").
 std::string format_value(double value);
 
+/// Formats a string the way error messages show it: quoted, with non-printable bytes, quotes
+/// and backslashes escaped as \xNN so that a message always stays on one line.
+std::string quote_value(std::string_view text);
+
 /// Throws ConfigError("<key> = <value>: <rule>").
 [[noreturn]] void fail_config(std::string_view key, double value, std::string_view rule);
 
