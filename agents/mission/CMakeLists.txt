@@ -3,6 +3,6 @@
 add_library(convoy_mission src/mission_config.cpp src/mission_loader.cpp)
 target_include_directories(convoy_mission PUBLIC include)
 target_link_libraries(convoy_mission
-  PUBLIC convoy_behaviours convoy_fleet convoy_auction convoy_hull convoy_common
+  PUBLIC convoy_behaviours convoy_frontseat convoy_fleet convoy_auction convoy_hull convoy_common
   PRIVATE convoy_proto)
 convoy_warnings(convoy_mission)

@@ -19,10 +19,12 @@ double coupling_speed_mps(const ConvoyPdParams& p, int rank,
     if (n.rank < 1 || n.rank == rank) continue;
     const bool adjacent = n.rank == rank - 1 || n.rank == rank + 1;
     if (p.coupling_case == 2 && !adjacent) continue;
+    const double r_e =
+        std::clamp(n.range_error_m, -p.coupling_error_limit_m, p.coupling_error_limit_m);
     if (n.rank < rank) {
-      lead += p.kpc_lead * n.range_error_m + p.kdc_lead * n.speed_error_mps;
+      lead += p.kpc_lead * r_e + p.kdc_lead * n.speed_error_mps;
     } else {
-      trail += p.kpc_trail * n.range_error_m + p.kdc_trail * n.speed_error_mps;
+      trail += p.kpc_trail * r_e + p.kdc_trail * n.speed_error_mps;
     }
   }
   return lead - trail;

@@ -78,6 +78,7 @@ void ConvoyPdParams::validate(const std::string& p) const {
     fail_config(p + ".kpc_trail", kpc_trail, "must satisfy kp1 - 2 * kpc_trail >= 0");
   }
   require_positive(p + ".neighbour_timeout_s", neighbour_timeout_s);
+  require_positive(p + ".coupling_error_limit_m", coupling_error_limit_m);
   require_positive(p + ".error_publish_period_s", error_publish_period_s);
   require_positive(p + ".turn_rate_time_constant_s", turn_rate_time_constant_s);
   require_in_range(p + ".empty_queue_speed_fraction", empty_queue_speed_fraction, 0.0, 1.0);

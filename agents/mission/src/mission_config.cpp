@@ -70,6 +70,9 @@ void MissionConfig::validate() const {
   if (duration_s > kMaxDurationS) {
     fail_config("duration_s", duration_s, "must be <= 86400 (24 h)");
   }
+  frontseat::FrontseatParams fs = frontseat;
+  fs.control_period_s = control_period_s;  // the mission's period is the one that runs
+  fs.validate();
   require_non_negative("task_time_s", task_time_s);
   if (task_time_s >= duration_s) fail_config("task_time_s", task_time_s, "must be < duration_s");
 }

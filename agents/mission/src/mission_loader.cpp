@@ -108,6 +108,16 @@ constexpr KeyRename kKeyRenames[] = {
     {"convoy_pd.turn_rate_time_constant_s", "turn_rate_time_constant_s"},
     {"convoy_pd.empty_queue_speed_fraction", "empty_queue_speed_fraction"},
     {"convoy_pd.course_base_width_deg", "convoy_course_base_width_deg"},
+    {"convoy_pd.course_lookahead_m", "course_lookahead_m"},
+    {"convoy_pd.coupling_error_limit_m", "gains.coupling_error_limit_m"},
+    {"frontseat.heading_pid.kp", "frontseat.heading_kp"},
+    {"frontseat.heading_pid.ki", "frontseat.heading_ki"},
+    {"frontseat.heading_pid.kd", "frontseat.heading_kd"},
+    {"frontseat.heading_pid.integral_limit", "frontseat.heading_integral_limit"},
+    {"frontseat.speed_pid.kp", "frontseat.speed_kp"},
+    {"frontseat.speed_pid.ki", "frontseat.speed_ki"},
+    {"frontseat.speed_pid.kd", "frontseat.speed_kd"},
+    {"frontseat.speed_pid.integral_limit", "frontseat.speed_integral_limit"},
     {"convoy_pd.priority", "convoy_priority"},
 };
 
@@ -178,6 +188,7 @@ void read_convoy_pd(const pb::Mission& in, behaviours::ConvoyPdParams& out) {
     out.course_base_width_deg = in.convoy_course_base_width_deg();
   }
   if (in.has_convoy_priority()) out.priority = in.convoy_priority();
+  if (in.has_course_lookahead_m()) out.course_lookahead_m = in.course_lookahead_m();
 
   const pb::Gains& g = in.gains();
   if (g.has_kp1()) out.kp1 = g.kp1();
@@ -190,6 +201,7 @@ void read_convoy_pd(const pb::Mission& in, behaviours::ConvoyPdParams& out) {
   if (g.has_kdc_lead()) out.kdc_lead = g.kdc_lead();
   if (g.has_kpc_trail()) out.kpc_trail = g.kpc_trail();
   if (g.has_kdc_trail()) out.kdc_trail = g.kdc_trail();
+  if (g.has_coupling_error_limit_m()) out.coupling_error_limit_m = g.coupling_error_limit_m();
   if (g.has_neighbour_timeout_s()) out.neighbour_timeout_s = g.neighbour_timeout_s();
   if (g.has_error_publish_period_s()) out.error_publish_period_s = g.error_publish_period_s();
 }
@@ -241,6 +253,27 @@ void read_comms(const pb::Comms& in, fleet::CommsParams& out) {
   if (in.has_critical_range_m()) out.critical_range_m = in.critical_range_m();
 }
 
+void read_frontseat(const pb::Frontseat& in, frontseat::FrontseatParams& out) {
+  if (in.has_heading_kp()) out.heading_pid.kp = in.heading_kp();
+  if (in.has_heading_ki()) out.heading_pid.ki = in.heading_ki();
+  if (in.has_heading_kd()) out.heading_pid.kd = in.heading_kd();
+  if (in.has_heading_integral_limit()) out.heading_pid.integral_limit = in.heading_integral_limit();
+  if (in.has_speed_kp()) out.speed_pid.kp = in.speed_kp();
+  if (in.has_speed_ki()) out.speed_pid.ki = in.speed_ki();
+  if (in.has_speed_kd()) out.speed_pid.kd = in.speed_kd();
+  if (in.has_speed_integral_limit()) out.speed_pid.integral_limit = in.speed_integral_limit();
+  if (in.has_speed_mode()) {
+    out.speed_mode = in.speed_mode() == pb::Frontseat::SPEED_FACTOR
+                         ? frontseat::SpeedMode::kSpeedFactor
+                         : frontseat::SpeedMode::kIncrementalPid;
+  }
+  if (in.has_speed_factor_pct_per_mps()) {
+    out.speed_factor_pct_per_mps = in.speed_factor_pct_per_mps();
+  }
+  if (in.has_max_rudder_deg()) out.max_rudder_deg = in.max_rudder_deg();
+  if (in.has_full_mix_rudder_deg()) out.full_mix_rudder_deg = in.full_mix_rudder_deg();
+}
+
 void read_auction(const pb::Auction& in, auction::AuctionParams& out) {
   if (in.has_bid_window_s()) out.bid_window_s = in.bid_window_s();
   if (in.has_rebid_period_s()) out.rebid_period_s = in.rebid_period_s();
@@ -289,6 +322,7 @@ class MissionReader {
     read_environment(file_.environment(), cfg.environment);
     read_comms(file_.comms(), cfg.comms);
     read_auction(file_.auction(), cfg.auction);
+    read_frontseat(file_.frontseat(), cfg.frontseat);
 
     if (file_.has_control_period_s()) cfg.control_period_s = file_.control_period_s();
     if (file_.has_task_time_s()) cfg.task_time_s = file_.task_time_s();

@@ -100,6 +100,7 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
     p.collision_avoidance = m.collision_avoidance;
     p.op_region = m.op_region;
     p.auction = m.auction;
+    p.frontseat = m.frontseat;
     p.frontseat.control_period_s = m.control_period_s;
     agents.push_back(std::make_unique<agent::Agent>(p, port));
   }

@@ -8,7 +8,8 @@
 //
 // r_e = range along the trail to the target - r_d (positive: lagging); u_e = the leader's speed
 // embedded in the next point - own speed. Case II sums only the direct neighbours (k-1 and
-// k+1); case III sums every follower ahead and behind.
+// k+1); case III sums every follower ahead and behind. Neighbours' r_e enter the coupling
+// saturated at +- coupling_error_limit_m.
 
 #include <vector>
 

@@ -49,6 +49,9 @@ struct ConvoyPdParams {
   double kpc_trail = 0.05;  ///< trailing-neighbour gains
   double kdc_trail = 0.0;
   double neighbour_timeout_s = 3.0;  ///< neighbour errors older than this are ignored
+  /// Neighbours' range errors saturate at +- this in the coupling terms, so that one vehicle
+  /// far off its slot (joining, or re-joining after a detour) cannot stall the convoy.
+  double coupling_error_limit_m = 5.0;
   double error_publish_period_s = 0.5;
   double turn_rate_time_constant_s = 10.0;  ///< low-pass of the leader's embedded turn rate
   double empty_queue_speed_fraction = 0.5;  ///< speed = this x u_n when the queue is empty

@@ -9,6 +9,7 @@
 #include "convoy/auction/auction_params.h"
 #include "convoy/behaviours/params.h"
 #include "convoy/fleet/comms_params.h"
+#include "convoy/frontseat/frontseat.h"
 #include "convoy/hull/environment.h"
 
 namespace convoy::mission {
@@ -33,9 +34,10 @@ struct MissionConfig {
   hull::EnvironmentParams environment;
   fleet::CommsParams comms;
   auction::AuctionParams auction;
-  double control_period_s = 0.1;  ///< helm, behaviours and frontseat run at this period
-  double task_time_s = 1.0;       ///< when the ground station posts the waypoint task
-  double duration_s = 1200.0;     ///< hard stop; a run also ends when the leader completes
+  frontseat::FrontseatParams frontseat;  ///< control_period_s below overrides its own
+  double control_period_s = 0.1;         ///< helm, behaviours and frontseat run at this period
+  double task_time_s = 1.0;              ///< when the ground station posts the waypoint task
+  double duration_s = 1200.0;            ///< hard stop; a run also ends when the leader completes
   std::uint64_t seed = 1;
 
   /// Validates every part and the cross-field rules (unique vehicle names, at least two
