@@ -9,8 +9,8 @@ namespace convoy::runner {
 namespace {
 
 // Three vehicles spread out west of a long rectangle, one lap: short enough for a unit test.
-// (Starts in a tight cluster still produce collisions while the convoy sorts itself out:
-// open work, measured by convoy_bench on the stress circuit.)
+// (The paper's tight start cluster still gives one close pass while the convoy sorts itself
+// out: open work, measured by convoy_bench on the stress circuit.)
 mission::MissionConfig small_mission() {
   mission::MissionConfig m;
   m.name = "small";
@@ -20,6 +20,17 @@ mission::MissionConfig small_mission() {
   m.waypoint.laps = 1;
   m.duration_s = 600.0;
   m.seed = 3;
+  // The shipped missions' tuning for this hull (see missions/stress_circuit.pbtxt).
+  m.frontseat.heading_pid.kp = 2.0;
+  m.frontseat.heading_pid.kd = 1.5;
+  m.convoy_pd.course_lookahead_m = 8.0;
+  m.convoy_pd.max_speed_mps = 1.7;
+  m.collision_avoidance.outer_range_m = 15.0;
+  m.collision_avoidance.inner_range_m = 8.0;
+  m.collision_avoidance.completed_range_m = 18.0;
+  m.collision_avoidance.min_util_cpa_m = 3.0;
+  m.collision_avoidance.max_util_cpa_m = 6.0;
+  m.collision_avoidance.committed_time_s = 3.0;
   return m;
 }
 
@@ -29,15 +40,14 @@ TEST(ConvoyRun, SmallMissionFormsByAuctionAndConvoys) {
   const RunResult r = run_convoy(small_mission(), o);
   EXPECT_TRUE(r.convoy_formed);
   ASSERT_EQ(r.chain.size(), 3u);
-  // Zero collisions (< 1 m) is the goal and not yet met on every start: a follower looping at
-  // a corner can pass within 1 m of the vehicle behind. The floor here catches regressions.
-  EXPECT_GT(r.metrics.min_separation_m, 0.5);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_GT(r.metrics.min_separation_m, 2.0);
   ASSERT_EQ(r.metrics.followers.size(), 2u);
-  // Floors under what the run gives (0.44 and 0.45 PTIC), so that the test checks that the
-  // convoy works, not the tuning.
-  EXPECT_GT(r.metrics.followers[0].ptic, 0.3);
-  EXPECT_GT(r.metrics.followers[1].ptic, 0.3);
-  EXPECT_GT(r.metrics.followers[0].I_s, 0.8);
+  // Floors under what the run gives (PTIC 0.78 and 0.91, I_s 0.92), so that the test checks
+  // that the convoy works, not the last digit of the tuning.
+  EXPECT_GT(r.metrics.followers[0].ptic, 0.6);
+  EXPECT_GT(r.metrics.followers[1].ptic, 0.6);
+  EXPECT_GT(r.metrics.followers[0].I_s, 0.85);
   EXPECT_GT(r.sim_seconds, 100.0);
   EXPECT_LT(r.sim_seconds, 600.0);  // ended when the leader finished, not at the hard stop
 }
@@ -70,7 +80,8 @@ TEST(ConvoyRun, ExtraAgentsArePlacedAndJoin) {
   EXPECT_EQ(r.agents, 5);
   EXPECT_TRUE(r.convoy_formed);
   EXPECT_EQ(r.chain.size(), 5u);
-  EXPECT_GT(r.metrics.min_separation_m, 0.1);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_GT(r.metrics.all_ptic, 0.4);  // 0.61 measured
 }
 
 TEST(ConvoyRun, BadOptionsThrowNamingTheKey) {

@@ -159,9 +159,9 @@ Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
   baseline_ = helm_.add(
       std::make_unique<behaviours::BhvConvoyBaseline>("convoy_baseline", params_.baseline));
   baseline_->set_run_condition([this, pd] { return role_ == Role::kFollower && !pd; });
-  auto* avoid = helm_.add(std::make_unique<behaviours::BhvCollisionAvoidance>(
+  avoid_ = helm_.add(std::make_unique<behaviours::BhvCollisionAvoidance>(
       "collision_avoidance", params_.collision_avoidance));
-  avoid->set_run_condition([this] { return role_ != Role::kIdle; });
+  avoid_->set_run_condition([this] { return role_ != Role::kIdle; });
   auto* region =
       helm_.add(std::make_unique<behaviours::BhvOpRegion>("op_region", params_.op_region));
   region->set_run_condition([this] { return role_ != Role::kIdle; });
@@ -247,6 +247,19 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   for (const fleet::FleetMessage& m : step.to_send) fleet_.publish(m);
   if (step.won) apply(*step.won);
   if (const auto follower = auction_.follower()) convoy_pd_->set_follower(*follower);
+  // Collision avoidance leaves the convoy law to space this vehicle from its target, and from
+  // its follower while that one is astern (the vehicle behind keeps the distance). A follower
+  // ahead of us (the convoy still forming) is avoided like anyone else.
+  std::vector<std::string> neighbours;
+  if (!convoy_pd_->target().empty()) neighbours.push_back(convoy_pd_->target());
+  const auto follower_it = contacts_.find(convoy_pd_->follower());
+  if (follower_it != contacts_.end()) {
+    const helm::Contact& f = follower_it->second;
+    const double off_deg =
+        wrap_deg_180(bearing_deg(f.x_m - nav.x_m, f.y_m - nav.y_m) - nav.heading_deg);
+    if (std::abs(off_deg) > 90.0) neighbours.push_back(f.name);
+  }
+  avoid_->set_ignored(std::move(neighbours));
 
   contact_list_.clear();
   for (auto it = contacts_.begin(); it != contacts_.end();) {

@@ -106,6 +106,7 @@ helm::BehaviourOutput BhvCollisionAvoidance::tick(const helm::HelmContext& ctx,
   for (Tracked& t : tracked_) t.seen = false;
   for (const helm::Contact& k : *ctx.contacts) {
     if (!usable(k)) continue;
+    if (std::find(ignored_.begin(), ignored_.end(), k.name) != ignored_.end()) continue;
     const double age_s = ctx.time_s - k.stamp_s;
     if (!(age_s <= params_.contact_timeout_s)) continue;  // also catches a non-finite time
     const double rad = deg_to_rad(k.heading_deg);
@@ -158,6 +159,7 @@ void BhvCollisionAvoidance::fill_utility(helm::UtilityGrid& grid) const {
   const float hi_sq = hi_m * hi_m;
   const float per_m = 100.0f / (hi_m - lo_m);
   const float horizon_s = static_cast<float>(usable_horizon(params_.horizon_s));
+  const float from_s = std::min(static_cast<float>(params_.committed_time_s), horizon_s);
   constexpr float kMinSpeedSq = 1e-12f;  // keeps t finite; v = 0 means p.v = 0, so t = 0
 
   std::array<float, kCourseCount> cpa_sq;
@@ -171,8 +173,10 @@ void BhvCollisionAvoidance::fill_utility(helm::UtilityGrid& grid) const {
         const float vx = a.vx_mps - speed * units.east[c];
         const float vy = a.vy_mps - speed * units.north[c];
         const float vv = std::max(vx * vx + vy * vy, kMinSpeedSq);
-        const float t =
-            std::min(std::max(-(a.rel_x_m * vx + a.rel_y_m * vy) / vv, 0.0f), horizon_s);
+        // Closing: the true CPA. Already opening: the range committed_time_s ahead, which
+        // tells an opening course from a merely parallel one.
+        const float t_star = -(a.rel_x_m * vx + a.rel_y_m * vy) / vv;
+        const float t = t_star > 0.0f ? std::min(t_star, horizon_s) : from_s;
         const float dx = a.rel_x_m + vx * t;
         const float dy = a.rel_y_m + vy * t;
         cpa_sq[c] = std::min(cpa_sq[c], dx * dx + dy * dy);

@@ -178,6 +178,11 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
     }
     follow_.desired_speed_mps = convoy_desired_speed_mps(params_, follow_.range_along_m,
                                                          follow_.speed_error_mps, rank_, fresh);
+    // The target may stray off its own trail (a loop, an avoidance manoeuvre): never close in
+    // on it in a straight line either.
+    if (std::hypot(tx - nav.x_m, ty - nav.y_m) <= params_.full_stop_range_m) {
+      follow_.desired_speed_mps = 0.0;
+    }
     const fleet::TrajectoryPoint* aim = &next;
     for (const fleet::TrajectoryPoint& p : queue_.points()) {
       aim = &p;

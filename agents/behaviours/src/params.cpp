@@ -125,6 +125,10 @@ void CollisionAvoidanceParams::validate(const std::string& p) const {
     fail_config(p + ".max_util_cpa_m", max_util_cpa_m, "must be > min_util_cpa_m");
   }
   require_positive(p + ".horizon_s", horizon_s);
+  require_non_negative(p + ".committed_time_s", committed_time_s);
+  if (committed_time_s > horizon_s) {
+    fail_config(p + ".committed_time_s", committed_time_s, "must be <= horizon_s");
+  }
   require_positive(p + ".contact_timeout_s", contact_timeout_s);
   require_positive(p + ".priority", priority);
 }

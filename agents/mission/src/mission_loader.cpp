@@ -233,6 +233,7 @@ void read_collision_avoidance(const pb::CollisionAvoidance& in,
   if (in.has_horizon_s()) out.horizon_s = in.horizon_s();
   if (in.has_contact_timeout_s()) out.contact_timeout_s = in.contact_timeout_s();
   if (in.has_priority()) out.priority = in.priority();
+  if (in.has_committed_time_s()) out.committed_time_s = in.committed_time_s();
 }
 
 void read_environment(const pb::Environment& in, hull::EnvironmentParams& out) {

@@ -103,6 +103,7 @@ class Agent {
   behaviours::BhvWaypoint* waypoint_ = nullptr;
   behaviours::BhvConvoyPd* convoy_pd_ = nullptr;
   behaviours::BhvConvoyBaseline* baseline_ = nullptr;
+  behaviours::BhvCollisionAvoidance* avoid_ = nullptr;
   Role role_ = Role::kIdle;
   bool halted_ = false;
   std::map<std::string, helm::Contact> contacts_;

@@ -58,6 +58,11 @@ class BhvCollisionAvoidance : public helm::Behaviour {
   void on_idle() override;
 
   const CollisionAvoidanceParams& params() const { return params_; }
+
+  /// Contacts this behaviour leaves alone: a follower's convoy target, whose spacing the convoy
+  /// behaviour already controls (full stop at 3 m along the trail or in a straight line).
+  /// Avoiding it too would fight the convoy law on every tick at the 7 m spacing.
+  void set_ignored(std::vector<std::string> names) { ignored_ = std::move(names); }
   /// Active contacts on the last tick.
   std::size_t active_count() const { return active_.size(); }
   /// Range of the closest active contact on the last tick; +inf when there was none.
@@ -67,6 +72,7 @@ class BhvCollisionAvoidance : public helm::Behaviour {
   bool tracking(std::string_view contact_name) const;
 
  private:
+  std::vector<std::string> ignored_;
   struct Active {
     float rel_x_m;  ///< contact - own, now
     float rel_y_m;

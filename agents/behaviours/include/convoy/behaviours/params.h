@@ -89,7 +89,11 @@ struct CollisionAvoidanceParams {
   double min_util_cpa_m = 4.0;      ///< CPA at or under this: utility 0
   double max_util_cpa_m = 8.0;      ///< CPA at or over this: utility 100
   double horizon_s = 30.0;          ///< CPA is sought over this look-ahead
-  double contact_timeout_s = 5.0;   ///< contacts with older reports are ignored
+  /// For a course already opening the range, whose CPA is "now" (the current range), the range
+  /// committed_time_s ahead is used instead: with a contact close by, that is what tells an
+  /// opening course from a parallel one. Closing courses always use their true CPA.
+  double committed_time_s = 0.0;
+  double contact_timeout_s = 5.0;  ///< contacts with older reports are ignored
   double priority = 200.0;
   void validate(const std::string& prefix = "collision_avoidance") const;
 };
