@@ -161,7 +161,14 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print one JSON object on stdout instead of tables");
   app.add_option("--out", out_dir, "directory for CSV time series and plots");
   app.add_flag("--progress", progress, "progress bar on stderr");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s\n", "convoy_bench", e.what());  // one line, not CLI11's two
+    return 2;
+  }
 
   try {
     const convoy::mission::MissionConfig mission = convoy::mission::load_mission(mission_path);

@@ -57,7 +57,14 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"paper", "skew"}));
   app.add_flag("--check", check, "exit non-zero unless the top speed is in [1.7, 2.0] m/s");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s\n", "hull_report", e.what());  // one line, not CLI11's two
+    return 2;
+  }
 
   try {
     convoy::hull::HeronParams params;

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# convoy_bench from the outside: --json is one object and byte-identical between runs apart
+# from wall_seconds; bad options and bad missions exit non-zero with one clear line.
+# Usage: convoy_bench_cli.sh BENCH_BINARY SOURCE_DIR
+set -euo pipefail
+bench="$1"
+src="$2"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+args=(--mission "$src/missions/stress_circuit.pbtxt" --policy pd_psc --laps 1 --loss 0.1 --json)
+"$bench" "${args[@]}" > "$tmp/a.json"
+"$bench" "${args[@]}" > "$tmp/b.json"
+[ "$(wc -l < "$tmp/a.json")" -eq 1 ] || fail "--json printed more than one line"
+strip() { sed -E 's/"wall_seconds":[0-9.eE+-]+//g' "$1"; }
+[ "$(strip "$tmp/a.json")" = "$(strip "$tmp/b.json")" ] || fail "same seed, different JSON"
+grep -q '"convoy_formed":true' "$tmp/a.json" || fail "convoy did not form"
+/usr/bin/python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["runs"][0]; assert 0 <= r["all"]["ptic"] <= 1' "$tmp/a.json" \
+  || fail "JSON does not parse or ptic out of [0, 1]"
+
+expect_error() {  # expect_error PATTERN ARGS...: non-zero exit, one stderr line matching
+  local pattern="$1"; shift
+  if "$bench" "$@" > "$tmp/out" 2> "$tmp/err"; then fail "exit 0 for: $*"; fi
+  [ "$(wc -l < "$tmp/err")" -eq 1 ] || fail "not one line for: $* -> $(cat "$tmp/err")"
+  grep -q -- "$pattern" "$tmp/err" || fail "no '$pattern' for: $* -> $(cat "$tmp/err")"
+}
+expect_error "--policy" --policy fastest
+expect_error "--loss" --loss 2
+expect_error "missing.pbtxt: cannot open" --mission "$tmp/missing.pbtxt"
+printf 'vehicle { name: "a" }\nvehicle { name: "b" x_m: 5 }\ncircuit_points: "0,0:10,0"\nlaps: 0\n' > "$tmp/bad.pbtxt"
+expect_error "bad.pbtxt:4: laps = 0" --mission "$tmp/bad.pbtxt"
+expect_error "--waypoints" --mission "$src/missions/stress_circuit.pbtxt" --waypoints "1,2:x,3"
+echo "convoy_bench CLI: ok"
