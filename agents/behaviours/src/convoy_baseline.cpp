@@ -100,6 +100,10 @@ helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
   follow_.range_error_m = range - params_.ideal_range_m;
   follow_.speed_error_mps = lead_speed - ctx.nav.speed_mps;
   follow_.desired_speed_mps = baseline_speed_mps(params_, lead_speed, range, contact_range);
+  trail_started_ = trail_started_ || markers_.size() >= 2;
+  if (!trail_started_ && contact_range <= params_.hold_range_m) {
+    follow_.desired_speed_mps = 0.0;
+  }
   follow_.desired_course_deg = bearing_deg(aim_x - x, aim_y - y);
   grid.set_coupled(
       helm::course_peak({follow_.desired_course_deg, 0.0, params_.course_base_width_deg, 0.0}),

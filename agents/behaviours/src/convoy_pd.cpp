@@ -165,7 +165,11 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
   if (queue_.empty()) {
     follow_.speed_error_mps = 0.0;
     follow_.desired_speed_mps = params_.empty_queue_speed_fraction * params_.nominal_speed_mps;
-    if (follow_.range_along_m <= params_.full_stop_range_m) follow_.desired_speed_mps = 0.0;
+    // No trail yet (the target has not reached it): closing in on a target that is still
+    // manoeuvring only crowds it, so hold station unless it is well beyond the follow range.
+    if (follow_.range_along_m <= params_.empty_queue_hold_range_m) {
+      follow_.desired_speed_mps = 0.0;
+    }
     follow_.desired_course_deg = bearing_deg(tx - nav.x_m, ty - nav.y_m);
   } else {
     const fleet::TrajectoryPoint& next = queue_.front();

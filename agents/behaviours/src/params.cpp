@@ -82,6 +82,11 @@ void ConvoyPdParams::validate(const std::string& p) const {
   require_positive(p + ".error_publish_period_s", error_publish_period_s);
   require_positive(p + ".turn_rate_time_constant_s", turn_rate_time_constant_s);
   require_in_range(p + ".empty_queue_speed_fraction", empty_queue_speed_fraction, 0.0, 1.0);
+  require_non_negative(p + ".empty_queue_hold_range_m", empty_queue_hold_range_m);
+  if (empty_queue_hold_range_m < full_stop_range_m) {
+    fail_config(p + ".empty_queue_hold_range_m", empty_queue_hold_range_m,
+                "must be >= full_stop_range_m");
+  }
   require_in_range(p + ".course_base_width_deg", course_base_width_deg, 1.0, 180.0);
   require_in_range(p + ".course_lookahead_m", course_lookahead_m, 0.0, 50.0);
   require_positive(p + ".priority", priority);
@@ -105,6 +110,7 @@ void BaselineParams::validate(const std::string& p) const {
   require_positive(p + ".slip_range_m", slip_range_m);
   require_positive(p + ".tail_length_max_m", tail_length_max_m);
   require_in_range(p + ".max_speed_mps", max_speed_mps, 0.1, 2.0);
+  require_non_negative(p + ".hold_range_m", hold_range_m);
   require_in_range(p + ".course_base_width_deg", course_base_width_deg, 1.0, 180.0);
   require_positive(p + ".priority", priority);
 }

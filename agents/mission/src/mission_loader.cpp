@@ -109,6 +109,7 @@ constexpr KeyRename kKeyRenames[] = {
     {"convoy_pd.empty_queue_speed_fraction", "empty_queue_speed_fraction"},
     {"convoy_pd.course_base_width_deg", "convoy_course_base_width_deg"},
     {"convoy_pd.course_lookahead_m", "course_lookahead_m"},
+    {"convoy_pd.empty_queue_hold_range_m", "empty_queue_hold_range_m"},
     {"convoy_pd.coupling_error_limit_m", "gains.coupling_error_limit_m"},
     {"frontseat.heading_pid.kp", "frontseat.heading_kp"},
     {"frontseat.heading_pid.ki", "frontseat.heading_ki"},
@@ -189,6 +190,9 @@ void read_convoy_pd(const pb::Mission& in, behaviours::ConvoyPdParams& out) {
   }
   if (in.has_convoy_priority()) out.priority = in.convoy_priority();
   if (in.has_course_lookahead_m()) out.course_lookahead_m = in.course_lookahead_m();
+  if (in.has_empty_queue_hold_range_m()) {
+    out.empty_queue_hold_range_m = in.empty_queue_hold_range_m();
+  }
 
   const pb::Gains& g = in.gains();
   if (g.has_kp1()) out.kp1 = g.kp1();
@@ -207,6 +211,7 @@ void read_convoy_pd(const pb::Mission& in, behaviours::ConvoyPdParams& out) {
 }
 
 void read_baseline(const pb::Baseline& in, behaviours::BaselineParams& out) {
+  if (in.has_hold_range_m()) out.hold_range_m = in.hold_range_m();
   if (in.has_full_stop_range_m()) out.full_stop_range_m = in.full_stop_range_m();
   if (in.has_slower_range_m()) out.slower_range_m = in.slower_range_m();
   if (in.has_ideal_range_m()) out.ideal_range_m = in.ideal_range_m();

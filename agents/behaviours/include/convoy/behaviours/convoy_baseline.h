@@ -34,6 +34,7 @@ class BhvConvoyBaseline : public helm::Behaviour {
     target_ = target;
     markers_.clear();
     speeds_.clear();
+    trail_started_ = false;
   }
   const std::string& target() const { return target_; }
 
@@ -57,6 +58,7 @@ class BhvConvoyBaseline : public helm::Behaviour {
   std::deque<Marker> markers_;
   std::deque<SpeedSample> speeds_;
   double last_report_stamp_s_ = -1e9;
+  bool trail_started_ = false;  ///< the target has moved off its first marker
   ConvoyFollowState follow_;
 };
 

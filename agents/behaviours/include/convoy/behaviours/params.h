@@ -55,6 +55,10 @@ struct ConvoyPdParams {
   double error_publish_period_s = 0.5;
   double turn_rate_time_constant_s = 10.0;  ///< low-pass of the leader's embedded turn rate
   double empty_queue_speed_fraction = 0.5;  ///< speed = this x u_n when the queue is empty
+  /// ... but with an empty queue and the target closer than this (straight line), hold
+  /// station: there is no trail to follow yet, and closing in on a target that is still
+  /// turning round in the start cluster only crowds it. At least full_stop_range_m; twice r_d.
+  double empty_queue_hold_range_m = 14.0;
   double course_base_width_deg = 180.0;
   /// Steer at the first queued point at least this far away (pure pursuit along the trail);
   /// 0 steers at the next point, as the paper does. A lookahead of a few metres keeps a
@@ -77,6 +81,9 @@ struct BaselineParams {
   double slip_range_m = 15.0;
   double tail_length_max_m = 10.0;
   double max_speed_mps = 1.5;
+  /// Formation safety, not part of the compared policy: until the target has moved
+  /// inter_mark_range_m (one marker, no trail yet), hold station while it is closer than this.
+  double hold_range_m = 14.0;
   double course_base_width_deg = 180.0;
   double priority = 200.0;
   void validate(const std::string& prefix = "baseline") const;
