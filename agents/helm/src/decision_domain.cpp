@@ -56,8 +56,14 @@ float peak_value(double distance, const Peak& peak) {
 
 std::array<float, kCourseCount> course_peak(const Peak& peak) {
   std::array<float, kCourseCount> out{};
+  // The centre wrapped once to [0, 360) keeps every difference within (-360, 360), so one
+  // conditional fold replaces a per-course fmod (this runs for every behaviour every tick).
+  const double centre = wrap_deg_360(peak.centre);
   for (int c = 0; c < kCourseCount; ++c) {
-    out[static_cast<std::size_t>(c)] = peak_value(wrap_deg_180(course_of(c) - peak.centre), peak);
+    double d = course_of(c) - centre;
+    if (d > 180.0) d -= 360.0;
+    if (d <= -180.0) d += 360.0;
+    out[static_cast<std::size_t>(c)] = peak_value(d, peak);
   }
   return out;
 }

@@ -17,7 +17,6 @@ namespace convoy::runner {
 
 namespace {
 
-constexpr double kSettleAfterRouteS = 5.0;
 
 /// Places `count` more vehicles in the start area's box (grown by 10 m), each at least 5 m from
 /// every other vehicle, with random headings; deterministic for a seed.
@@ -153,7 +152,7 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
         tracks[i].samples.push_back({t, s.x_m, s.y_m, k.heading_deg, k.speed_over_ground_mps});
       }
     }
-    if (route_done_s >= 0.0 && t >= route_done_s + kSettleAfterRouteS) break;
+    if (route_done_s >= 0.0) break;  // the mission ends with the leader's route
     if (options.progress && step % 5000 == 0) {
       options.progress(static_cast<double>(step) / static_cast<double>(max_steps));
     }
