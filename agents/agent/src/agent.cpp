@@ -248,8 +248,9 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   if (step.won) apply(*step.won);
   if (const auto follower = auction_.follower()) convoy_pd_->set_follower(*follower);
   // Collision avoidance leaves the convoy law to space this vehicle from its target, and from
-  // its follower while that one is astern (the vehicle behind keeps the distance). A follower
-  // ahead of us (the convoy still forming) is avoided like anyone else.
+  // its follower while that one is astern and not already close (the vehicle behind keeps the
+  // distance). A follower ahead of us or alongside (the convoy still forming) is avoided like
+  // anyone else.
   std::vector<std::string> neighbours;
   if (!convoy_pd_->target().empty()) neighbours.push_back(convoy_pd_->target());
   const auto follower_it = contacts_.find(convoy_pd_->follower());
@@ -257,7 +258,10 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
     const helm::Contact& f = follower_it->second;
     const double off_deg =
         wrap_deg_180(bearing_deg(f.x_m - nav.x_m, f.y_m - nav.y_m) - nav.heading_deg);
-    if (std::abs(off_deg) > 90.0) neighbours.push_back(f.name);
+    const double range_m = std::hypot(f.x_m - nav.x_m, f.y_m - nav.y_m);
+    if (std::abs(off_deg) > 90.0 && range_m > params_.collision_avoidance.min_util_cpa_m) {
+      neighbours.push_back(f.name);
+    }
   }
   avoid_->set_ignored(std::move(neighbours));
 

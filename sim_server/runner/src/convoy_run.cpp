@@ -17,7 +17,6 @@ namespace convoy::runner {
 
 namespace {
 
-
 /// Places `count` more vehicles in the start area's box (grown by 10 m), each at least 5 m from
 /// every other vehicle, with random headings; deterministic for a seed.
 void add_vehicles(mission::MissionConfig& m, int count, std::uint64_t seed) {

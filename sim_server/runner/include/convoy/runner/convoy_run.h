@@ -2,8 +2,8 @@
 // The deterministic single-process convoy run: N agents, N Heron hulls and the in-memory fleet
 // bus on one virtual clock, faster than real time. The ground station's part is played by a
 // bus endpoint "gs" that posts the mission's waypoint task at task_time_s. The run ends when
-// the leader finishes its route (the metrics cover task to finish) or at duration_s. Same mission, options
-// and seed: the same numbers.
+// the leader finishes its route (the metrics cover task to finish) or at duration_s. Same mission,
+// options and seed: the same numbers.
 
 #include <cstdint>
 #include <functional>
