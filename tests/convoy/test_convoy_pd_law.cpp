@@ -161,5 +161,15 @@ TEST(DesiredSpeed, UsesRangeErrorFromIdealRange) {
   EXPECT_NEAR(convoy_desired_speed_mps(p, 5.0, 0.0, 1, {}), 1.2 - (0.1 + 0.04) * 2.0, 1e-12);
 }
 
+TEST(Coupling, NeighbourRangeErrorsSaturate) {
+  ConvoyPdParams p = coupled(2);
+  p.coupling_error_limit_m = 5.0;
+  // A trailing neighbour 20 m behind its slot counts as 5 m.
+  const std::vector<NeighbourState> far = {{3, 20.0, 0.0}};
+  EXPECT_NEAR(coupling_speed_mps(p, 2, far), -0.05 * 5.0, 1e-12);
+  const std::vector<NeighbourState> near = {{3, -2.0, 0.0}};
+  EXPECT_NEAR(coupling_speed_mps(p, 2, near), -0.05 * -2.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace convoy::behaviours

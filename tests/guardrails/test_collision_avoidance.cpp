@@ -390,5 +390,36 @@ TEST(BhvCollisionAvoidance, HelmTurnsAwayFromContactDeadAhead) {
   EXPECT_GT(d.speed_mps, 0.0);
 }
 
+TEST(BhvCollisionAvoidance, IgnoredContactsSayNothing) {
+  auto bhv = make();
+  bhv.set_ignored({"a"});
+  Scene scene;
+  scene.contacts = {contact("a", 0.0, 8.0)};
+  EXPECT_FALSE(scene.tick(bhv).has_objective);
+  scene.contacts.push_back(contact("b", 0.0, -8.0));
+  EXPECT_TRUE(scene.tick(bhv).has_objective);  // b still counts
+}
+
+TEST(BhvCollisionAvoidance, CommittedTimeTellsOpeningFromParallel) {
+  CollisionAvoidanceParams p;
+  p.committed_time_s = 3.0;
+  auto bhv = make(p);
+  Scene scene;
+  scene.contacts = {contact("a", 3.0, 0.0)};  // 3 m to starboard, stationary
+  ASSERT_TRUE(scene.tick(bhv).has_objective);
+  const UtilityGrid& g = scene.grid;
+  // Past it (course 0) at 1 m/s: closest now, so judged 3 s ahead at sqrt(3^2 + 3^2) m.
+  EXPECT_NEAR(g.at(0, 10), 100.0 * (std::sqrt(18.0) - 4.0) / 4.0, 1e-3);
+  // Straight away (course 270) at 1 m/s: opening, judged 3 s ahead at 6 m -> 50.
+  EXPECT_NEAR(g.at(270, 10), 50.0f, 1e-3);
+  // Closing (course 90, straight at it): the true CPA, 0 m.
+  EXPECT_FLOAT_EQ(g.at(90, 10), 0.0f);
+  // Without the committed time every opening course scores the current 3 m.
+  auto plain = make();
+  ASSERT_TRUE(scene.tick(plain).has_objective);
+  EXPECT_FLOAT_EQ(scene.grid.at(270, 10), 0.0f);
+  EXPECT_FLOAT_EQ(scene.grid.at(0, 10), 0.0f);
+}
+
 }  // namespace
 }  // namespace convoy::behaviours

@@ -1,0 +1,171 @@
+// The ConvoyPD behaviour in both modes, and ConvoyBaseline's speed bands and formation hold.
+#include "convoy/behaviours/convoy_pd.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "convoy/behaviours/convoy_baseline.h"
+
+namespace convoy::behaviours {
+namespace {
+
+struct Scene {
+  std::vector<helm::Contact> contacts;
+  helm::HelmContext ctx;
+  helm::UtilityGrid grid;
+  Scene() { ctx.contacts = &contacts; }
+  helm::BehaviourOutput at(helm::Behaviour& b, double t, double x, double y, double heading,
+                           double speed) {
+    ctx.time_s = t;
+    ctx.nav = {x, y, heading, speed, 0.0, t};
+    return b.tick(ctx, grid);
+  }
+};
+
+fleet::TrajectoryPoint point(std::uint64_t seq, double x, double y, double speed = 1.2) {
+  fleet::TrajectoryPoint p;
+  p.sender = "lead";
+  p.recipient = "me";
+  p.seq = seq;
+  p.x_m = x;
+  p.y_m = y;
+  p.speed_mps = speed;
+  return p;
+}
+
+TEST(ConvoyPdLeader, SeedsAPointPerSpacingWithTheLeadersState) {
+  BhvConvoyPd bhv("convoy", "lead", ConvoyPdParams{});  // spacing 1 m
+  bhv.make_leader(7);
+  Scene s;
+  for (int i = 0; i <= 50; ++i) {  // north at 1 m/s for 5 s, 10 Hz
+    s.ctx.nav.yaw_rate_degps = 2.0;
+    s.ctx.time_s = 0.1 * i;
+    s.ctx.nav.x_m = 0.0;
+    s.ctx.nav.y_m = 0.1 * i;
+    s.ctx.nav.heading_deg = 0.0;
+    s.ctx.nav.speed_mps = 1.0;
+    EXPECT_FALSE(bhv.tick(s.ctx, s.grid).has_objective);  // the leader stays passive
+  }
+  bhv.set_follower("f1");
+  const auto out = bhv.take_outgoing();
+  ASSERT_GE(out.size(), 5u);  // at y = 0, then about every 1 m
+  ASSERT_LE(out.size(), 6u);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    EXPECT_EQ(out[i].seq, i);
+    EXPECT_EQ(out[i].convoy_id, 7u);
+    EXPECT_EQ(out[i].sender, "lead");
+    EXPECT_EQ(out[i].recipient, "f1");
+    EXPECT_DOUBLE_EQ(out[i].speed_mps, 1.0);
+    if (i > 0) {
+      EXPECT_NEAR(out[i].y_m - out[i - 1].y_m, 1.0, 0.11);
+    }
+  }
+  // Turn rate low-passed with tau = 10 s: after ~t s, 2 (1 - e^(-t/10)).
+  const auto& last = out.back();
+  EXPECT_NEAR(last.turn_rate_degps, 2.0 * (1.0 - std::exp(-last.seed_time_s / 10.0)), 0.02);
+}
+
+TEST(ConvoyPdFollower, KeepsOnlyPointsFromItsTargetForItself) {
+  BhvConvoyPd bhv("convoy", "me", ConvoyPdParams{});
+  bhv.make_follower("lead", 1);
+  bhv.receive_point(point(0, 0.0, 10.0));
+  fleet::TrajectoryPoint other = point(1, 0.0, 11.0);
+  other.sender = "someone";
+  bhv.receive_point(other);
+  fleet::TrajectoryPoint not_mine = point(2, 0.0, 12.0);
+  not_mine.recipient = "you";
+  bhv.receive_point(not_mine);
+  EXPECT_EQ(bhv.queue().size(), 1u);
+}
+
+TEST(ConvoyPdFollower, SpeedFollowsEq2AndPoppedPointsAreForwarded) {
+  ConvoyPdParams p;
+  p.course_lookahead_m = 0.0;
+  BhvConvoyPd bhv("convoy", "me", p);
+  bhv.make_follower("lead", 1);
+  bhv.set_follower("f2");
+  for (std::uint64_t i = 0; i <= 20; ++i)
+    bhv.receive_point(point(i, 0.0, static_cast<double>(i), 1.3));
+  Scene s;
+  s.contacts = {{"lead", 0.0, 22.0, 0.0, 1.2, 0.0}};
+  const auto out = s.at(bhv, 0.0, 0.0, 0.0, 0.0, 1.0);
+  ASSERT_TRUE(out.has_objective);
+  // Points at y = 0, 1, 2 are within the 2 m capture range: popped and forwarded to f2.
+  const auto forwarded = bhv.take_outgoing();
+  ASSERT_EQ(forwarded.size(), 3u);
+  EXPECT_EQ(forwarded[0].recipient, "f2");
+  EXPECT_EQ(forwarded[0].sender, "me");
+  // Range along: 3 m to (0,3), 17 m of trail, 2 m to the target: 22 m; r_e = 15 m.
+  const ConvoyFollowState& f = bhv.follow_state();
+  EXPECT_NEAR(f.range_along_m, 22.0, 1e-9);
+  EXPECT_NEAR(f.range_error_m, 15.0, 1e-9);
+  EXPECT_NEAR(f.speed_error_mps, 0.3, 1e-12);
+  // u_n + kp1 r_e + kd1 u_e = 1.2 + 1.5 + 0.03, clamped to max 1.5.
+  EXPECT_DOUBLE_EQ(f.desired_speed_mps, 1.5);
+  EXPECT_NEAR(f.desired_course_deg, 0.0, 1e-9);
+}
+
+TEST(ConvoyPdFollower, EmptyQueueHoldsNearTheTargetAndClosesFromAfar) {
+  ConvoyPdParams p;  // hold within 14 m, else half the nominal speed
+  BhvConvoyPd bhv("convoy", "me", p);
+  bhv.make_follower("lead", 1);
+  Scene s;
+  s.contacts = {{"lead", 10.0, 0.0, 0.0, 1.0, 0.0}};
+  ASSERT_TRUE(s.at(bhv, 0.0, 0.0, 0.0, 0.0, 0.0).has_objective);
+  EXPECT_EQ(bhv.follow_state().desired_speed_mps, 0.0);
+  s.contacts[0].x_m = 30.0;
+  s.at(bhv, 0.1, 0.0, 0.0, 0.0, 0.0);
+  EXPECT_DOUBLE_EQ(bhv.follow_state().desired_speed_mps, 0.5 * 1.2);
+  EXPECT_NEAR(bhv.follow_state().desired_course_deg, 90.0, 1e-9);
+}
+
+TEST(ConvoyPdFollower, StaleNeighbourErrorsAreIgnored) {
+  ConvoyPdParams p;
+  p.coupling = true;
+  p.course_lookahead_m = 0.0;
+  p.ideal_range_m = 20.0;  // range 14 m: r_e = -6, so u_d = 0.6 - coupling, unclamped
+  p.empty_queue_hold_range_m = 20.0;
+  BhvConvoyPd bhv("convoy", "me", p);
+  bhv.make_follower("lead", 1);
+  for (std::uint64_t i = 0; i <= 10; ++i)
+    bhv.receive_point(point(i, 0.0, 3.0 + static_cast<double>(i), 1.2));
+  Scene s;
+  s.contacts = {{"lead", 0.0, 14.0, 0.0, 1.2, 0.0}};
+  bhv.receive_neighbour_error({"f2", 2, 4.0, 0.0, 0.0});
+  s.at(bhv, 1.0, 0.0, 0.0, 0.0, 1.2);
+  const double coupled = bhv.follow_state().desired_speed_mps;
+  s.at(bhv, 10.0, 0.0, 0.0, 0.0, 1.2);  // the error is now 10 s old (timeout 3 s)
+  const double uncoupled = bhv.follow_state().desired_speed_mps;
+  EXPECT_NEAR(uncoupled - coupled, 0.05 * 4.0, 1e-9);
+  // The follower's own report goes out at most once per period.
+  EXPECT_TRUE(bhv.take_error_report(10.0).has_value());
+  EXPECT_FALSE(bhv.take_error_report(10.2).has_value());
+  EXPECT_TRUE(bhv.take_error_report(10.6).has_value());
+}
+
+TEST(BaselineSpeed, Bands) {
+  const BaselineParams p;                                 // 1, 6.5, 7, 10, 45 m; lag delta 0.75
+  EXPECT_EQ(baseline_speed_mps(p, 1.2, 20.0, 0.5), 0.0);  // contact full stop
+  EXPECT_NEAR(baseline_speed_mps(p, 1.2, 3.75, 3.0), 1.2 * 2.75 / 5.5, 1e-12);   // slower
+  EXPECT_EQ(baseline_speed_mps(p, 1.2, 8.0, 8.0), 1.2);                          // lead speed
+  EXPECT_NEAR(baseline_speed_mps(p, 1.0, 27.5, 20.0), 1.0 + 0.75 * 0.5, 1e-12);  // lagging
+  EXPECT_EQ(baseline_speed_mps(p, 1.2, 60.0, 50.0), 1.5);  // 1.95 clamped to max 1.5
+}
+
+TEST(ConvoyBaseline, HoldsUntilTheTargetLeavesItsFirstMarker) {
+  BhvConvoyBaseline bhv("baseline", BaselineParams{});
+  bhv.make_follower("lead");
+  Scene s;
+  s.contacts = {{"lead", 0.0, 10.0, 0.0, 1.0, 0.0}};
+  ASSERT_TRUE(s.at(bhv, 0.0, 0.0, 0.0, 0.0, 0.0).has_objective);
+  EXPECT_EQ(bhv.follow_state().desired_speed_mps, 0.0);  // one marker, target 10 m away
+  s.contacts[0] = {"lead", 0.0, 14.0, 0.0, 1.0, 4.0};    // moved 4 m: a second marker
+  s.at(bhv, 4.0, 0.0, 0.0, 0.0, 0.0);
+  EXPECT_EQ(bhv.marker_count(), 2u);
+  EXPECT_GT(bhv.follow_state().desired_speed_mps, 0.0);
+}
+
+}  // namespace
+}  // namespace convoy::behaviours
