@@ -276,8 +276,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   }
   helm::HelmContext ctx;
   ctx.time_s = now_s;
-  ctx.nav = helm::OwnNav{nav.x_m,    nav.y_m, nav.heading_deg, nav.speed_mps, nav.yaw_rate_degps,
-                         nav.stamp_s};
+  ctx.nav = nav;
   ctx.contacts = &contact_list_;
   snapshot_.decision = helm_.tick(ctx);
 

@@ -105,13 +105,7 @@ helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
     follow_.desired_speed_mps = 0.0;
   }
   follow_.desired_course_deg = bearing_deg(aim_x - x, aim_y - y);
-  grid.set_coupled(
-      helm::course_peak({follow_.desired_course_deg, 0.0, params_.course_base_width_deg, 0.0}),
-      helm::speed_peak({follow_.desired_speed_mps, 0.2, 1.0, 20.0}), 1.0, 1.0);
-  helm::BehaviourOutput out;
-  out.has_objective = true;
-  out.priority_weight = params_.priority;
-  return out;
+  return follow_objective(follow_, params_.course_base_width_deg, params_.priority, grid);
 }
 
 }  // namespace convoy::behaviours

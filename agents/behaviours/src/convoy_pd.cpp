@@ -14,6 +14,16 @@ constexpr std::size_t kMaxHeldPoints = 10000;
 
 }  // namespace
 
+helm::BehaviourOutput follow_objective(const ConvoyFollowState& state, double course_base_width_deg,
+                                       double priority, helm::UtilityGrid& grid) {
+  grid.set_coupled(helm::course_peak({state.desired_course_deg, 0.0, course_base_width_deg, 0.0}),
+                   helm::speed_peak({state.desired_speed_mps, 0.2, 1.0, 20.0}), 1.0, 1.0);
+  helm::BehaviourOutput out;
+  out.has_objective = true;
+  out.priority_weight = priority;
+  return out;
+}
+
 const char* to_string(ConvoyRole role) {
   switch (role) {
     case ConvoyRole::kNone: return "none";
@@ -194,13 +204,7 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
     }
     follow_.desired_course_deg = bearing_deg(aim->x_m - nav.x_m, aim->y_m - nav.y_m);
   }
-  grid.set_coupled(
-      helm::course_peak({follow_.desired_course_deg, 0.0, params_.course_base_width_deg, 0.0}),
-      helm::speed_peak({follow_.desired_speed_mps, 0.2, 1.0, 20.0}), 1.0, 1.0);
-  helm::BehaviourOutput out;
-  out.has_objective = true;
-  out.priority_weight = params_.priority;
-  return out;
+  return follow_objective(follow_, params_.course_base_width_deg, params_.priority, grid);
 }
 
 }  // namespace convoy::behaviours

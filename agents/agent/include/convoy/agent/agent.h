@@ -43,15 +43,8 @@ struct AgentParams {
   void validate() const;            ///< throws convoy::ConfigError
 };
 
-/// Own navigation from the vehicle bus.
-struct NavInput {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double heading_deg = 0.0;
-  double speed_mps = 0.0;
-  double yaw_rate_degps = 0.0;
-  double stamp_s = 0.0;
-};
+/// Own navigation from the vehicle bus (the helm's view of it, sim-time stamped).
+using NavInput = helm::OwnNav;
 
 enum class Role { kIdle, kLeader, kFollower };
 const char* to_string(Role role);

@@ -42,6 +42,12 @@ struct ConvoyFollowState {
   bool valid = false;  ///< false until the target's position is known
 };
 
+/// A follower's IvP objective (both convoy policies): a course peak at the desired course
+/// (linear to 0 over course_base_width_deg) and a speed peak at the desired speed, coupled
+/// 50/50, with the given priority weight.
+helm::BehaviourOutput follow_objective(const ConvoyFollowState& state, double course_base_width_deg,
+                                       double priority, helm::UtilityGrid& grid);
+
 class BhvConvoyPd : public helm::Behaviour {
  public:
   /// `vehicle` is this vehicle's name. Validates params.
