@@ -1,0 +1,147 @@
+// The agent behind its ports: sanitising of received samples, ground commands, roles.
+#include "convoy/agent/agent.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "convoy/common/validation.h"
+#include "convoy/fleet/memory_bus.h"
+
+namespace convoy::agent {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(Sanitize, NamesMustBeShortAndPlain) {
+  EXPECT_TRUE(valid_vehicle_name("abe"));
+  EXPECT_TRUE(valid_vehicle_name("v-07_b"));
+  EXPECT_FALSE(valid_vehicle_name(""));
+  EXPECT_FALSE(valid_vehicle_name("a b"));
+  EXPECT_FALSE(valid_vehicle_name("a\nb"));
+  EXPECT_FALSE(valid_vehicle_name(std::string(65, 'a')));
+}
+
+TEST(Sanitize, BadSamplesAreDroppedAndCountedByReason) {
+  RejectCounters c;
+  fleet::NodeReport good{"abe", 1.0, 2.0, 90.0, 1.2, 3.0, "leader"};
+  EXPECT_TRUE(sanitize(good, c));
+  fleet::NodeReport nan_pos = good;
+  nan_pos.x_m = kNaN;
+  EXPECT_FALSE(sanitize(nan_pos, c));
+  fleet::NodeReport far = good;
+  far.y_m = 1e9;
+  EXPECT_FALSE(sanitize(far, c));
+  fleet::NodeReport fast = good;
+  fast.speed_mps = 300.0;
+  EXPECT_FALSE(sanitize(fast, c));
+  fleet::NodeReport bad_name = good;
+  bad_name.vehicle = "a;b";
+  EXPECT_FALSE(sanitize(bad_name, c));
+  EXPECT_EQ(c.non_finite, 1u);
+  EXPECT_EQ(c.out_of_range, 2u);
+  EXPECT_EQ(c.bad_name, 1u);
+
+  fleet::TrajectoryPoint p;
+  p.sender = "abe";
+  p.recipient = "ben";
+  EXPECT_TRUE(sanitize(p, c));
+  p.turn_rate_degps = kInf;
+  EXPECT_FALSE(sanitize(p, c));
+  p.turn_rate_degps = 1000.0;
+  EXPECT_FALSE(sanitize(p, c));
+
+  fleet::NeighbourError e{"ben", 0, 1.0, 0.1, 2.0};  // rank 0 is the leader: no errors
+  EXPECT_FALSE(sanitize(e, c));
+  e.rank = 2;
+  EXPECT_TRUE(sanitize(e, c));
+
+  fleet::Task t;
+  t.issuer = "gs";
+  EXPECT_FALSE(sanitize(t, c));  // a waypoint task without points
+  t.points = {{0.0, 0.0}, {kNaN, 1.0}};
+  EXPECT_FALSE(sanitize(t, c));
+  t.points = {{0.0, 0.0}, {10.0, 1.0}};
+  EXPECT_TRUE(sanitize(t, c));
+  t.laps = 0;
+  EXPECT_FALSE(sanitize(t, c));
+
+  fleet::Bid b{1, "abe", -5.0, 0.0};
+  EXPECT_FALSE(sanitize(b, c));
+  b.cost_m = 12.0;
+  EXPECT_TRUE(sanitize(b, c));
+}
+
+AgentParams params(const std::string& name) {
+  AgentParams p;
+  p.name = name;
+  p.waypoint.points = {{0.0, 50.0}};
+  return p;
+}
+
+TEST(Agent, MalformedSamplesNeverReachTheHelm) {
+  fleet::MemoryBus bus(fleet::CommsParams{}, 1);
+  fleet::FleetPort& port = bus.connect("abe");
+  fleet::FleetPort& radio = bus.connect("intruder");
+  Agent a(params("abe"), port);
+  radio.publish(fleet::NodeReport{"ben", kNaN, 0.0, 0.0, 1.0, 0.0, "idle"});
+  radio.publish(fleet::NodeReport{"cal", 0.0, 0.0, 0.0, -1.0, 0.0, "idle"});
+  radio.publish(fleet::Bid{1, "", 1.0, 0.0});
+  bus.advance_to(0.0);
+  a.tick(0.0, NavInput{});
+  EXPECT_EQ(a.rejected().total(), 3u);
+  EXPECT_EQ(a.rejected().non_finite, 1u);
+  EXPECT_EQ(a.rejected().out_of_range, 1u);
+  EXPECT_EQ(a.rejected().bad_name, 1u);
+}
+
+TEST(Agent, WinsTheWaypointTaskAndLeadsThenHaltStopsIt) {
+  fleet::MemoryBus bus(fleet::CommsParams{}, 1);
+  fleet::FleetPort& port = bus.connect("abe");
+  fleet::FleetPort& gs = bus.connect("gs");
+  Agent a(params("abe"), port);
+  fleet::Task task;
+  task.task_id = 1;
+  task.issuer = "gs";
+  task.points = {{0.0, 50.0}, {50.0, 50.0}};
+  gs.publish(task);
+  NavInput nav;
+  nav.heading_deg = 0.0;
+  nav.speed_mps = 0.5;
+  frontseat::ThrusterPair cmd;
+  for (int i = 0; i <= 30; ++i) {  // 3 s: the 2 s bid window closes
+    const double t = 0.1 * i;
+    nav.stamp_s = t;
+    bus.advance_to(t);
+    cmd = a.tick(t, nav);
+  }
+  EXPECT_EQ(a.snapshot().role, Role::kLeader);
+  EXPECT_GT(cmd.left_pct + cmd.right_pct, 0.0);  // driving to the first waypoint
+  gs.publish(fleet::GroundCommand{fleet::GroundCommandKind::kHalt, 3.0});
+  bus.advance_to(3.1);
+  nav.stamp_s = 3.1;
+  cmd = a.tick(3.1, nav);
+  EXPECT_TRUE(a.snapshot().halted);
+  EXPECT_EQ(cmd.left_pct, 0.0);
+  EXPECT_EQ(cmd.right_pct, 0.0);
+  gs.publish(fleet::GroundCommand{fleet::GroundCommandKind::kResume, 3.2});
+  bus.advance_to(3.2);
+  nav.stamp_s = 3.2;
+  a.tick(3.2, nav);
+  EXPECT_FALSE(a.snapshot().halted);
+}
+
+TEST(AgentParams, BadNameThrowsWithTheQuotedValue) {
+  AgentParams p = params("a b");
+  try {
+    p.validate();
+    ADD_FAILURE() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "agent.name = \"a b\": must be 1-64 of [A-Za-z0-9_-]");
+  }
+}
+
+}  // namespace
+}  // namespace convoy::agent
