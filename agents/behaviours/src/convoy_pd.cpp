@@ -139,8 +139,6 @@ void BhvConvoyPd::tick_leader(const helm::HelmContext& ctx) {
   p.heading_deg = nav.heading_deg;
   p.turn_rate_degps = turn_rate_filtered_degps_;
   seeded_any_ = true;
-  last_seed_x_m_ = nav.x_m;
-  last_seed_y_m_ = nav.y_m;
   odometry_since_seed_m_ = 0.0;
   emit(std::move(p));
 }

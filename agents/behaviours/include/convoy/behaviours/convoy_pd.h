@@ -93,8 +93,6 @@ class BhvConvoyPd : public helm::Behaviour {
   // Leader state.
   std::uint64_t next_seq_ = 0;
   bool seeded_any_ = false;
-  double last_seed_x_m_ = 0.0;
-  double last_seed_y_m_ = 0.0;
   double odometry_since_seed_m_ = 0.0;
   double last_x_m_ = 0.0;
   double last_y_m_ = 0.0;
