@@ -54,3 +54,19 @@ convoy_warnings(convoy_agent)
 add_executable(helm_tick_bench bench/helm_tick_bench.cpp)
 target_link_libraries(helm_tick_bench PRIVATE convoy_behaviours benchmark::benchmark)
 convoy_warnings(helm_tick_bench)
+
+# DDS adapters (Fast DDS at the edge): QoS profiles, participants, the fleet port and the
+# vehicle bus on DDS, wire conversions. Shared by convoy_agent, sim_server and convoy_gs.
+add_library(convoy_dds dds/src/dds_options.cpp dds/src/qos_library.cpp dds/src/participant.cpp
+  dds/src/wire.cpp dds/src/dds_fleet_port.cpp dds/src/vehicle_bus.cpp)
+target_include_directories(convoy_dds PUBLIC dds/include)
+target_link_libraries(convoy_dds PUBLIC convoy_idl convoy_agent convoy_fleet convoy_common fastrtps
+                                 fastcdr PRIVATE CLI11::CLI11)
+target_compile_definitions(convoy_dds PRIVATE CONVOY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+convoy_warnings(convoy_dds)
+
+add_executable(convoy_agent_main tools/convoy_agent.cpp)
+set_target_properties(convoy_agent_main PROPERTIES OUTPUT_NAME convoy_agent)
+target_link_libraries(convoy_agent_main PRIVATE convoy_dds convoy_runner convoy_mission
+                                                CLI11::CLI11)
+convoy_warnings(convoy_agent_main)

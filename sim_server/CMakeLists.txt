@@ -30,8 +30,18 @@ target_link_libraries(convoy_runner PUBLIC convoy_agent convoy_mission convoy_me
                                            convoy_fleet)
 convoy_warnings(convoy_runner)
 
+# Table I, JSON, CSV and plots of a run: shared by convoy_bench and the ground station's report.
+add_library(convoy_run_report runner/src/run_report.cpp)
+target_link_libraries(convoy_run_report PUBLIC convoy_runner nlohmann_json::nlohmann_json
+                                        PRIVATE fmt::fmt)
+target_compile_definitions(convoy_run_report PRIVATE CONVOY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+convoy_warnings(convoy_run_report)
+
 add_executable(convoy_bench tools/convoy_bench.cpp)
-target_link_libraries(convoy_bench PRIVATE convoy_runner convoy_mission CLI11::CLI11 fmt::fmt
+target_link_libraries(convoy_bench PRIVATE convoy_run_report convoy_mission CLI11::CLI11
                                            nlohmann_json::nlohmann_json)
-target_compile_definitions(convoy_bench PRIVATE CONVOY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 convoy_warnings(convoy_bench)
+
+add_executable(sim_server tools/sim_server.cpp)
+target_link_libraries(sim_server PRIVATE convoy_dds convoy_hull convoy_mission CLI11::CLI11)
+convoy_warnings(sim_server)

@@ -18,109 +18,12 @@
 
 #include "convoy/mission/mission_loader.h"
 #include "convoy/runner/convoy_run.h"
+#include "convoy/runner/run_report.h"
 
 namespace {
 
 using convoy::behaviours::Policy;
 using convoy::runner::RunResult;
-
-const char* title(Policy p) {
-  switch (p) {
-    case Policy::kBaseline: return "ConvoyBaseline";
-    case Policy::kPd: return "ConvoyPD";
-    case Policy::kPdPsc: return "ConvoyPD w/ PSC";
-  }
-  return "?";
-}
-
-// JSON numbers must be finite; an index with a zero denominator is reported as null.
-nlohmann::json number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
-
-nlohmann::json to_json(const RunResult& r) {
-  const auto& m = r.metrics;
-  nlohmann::json per_agent = nlohmann::json::array();
-  for (const auto& f : m.followers) {
-    per_agent.push_back({{"k", f.k},
-                         {"name", f.name},
-                         {"I_s", number(f.I_s)},
-                         {"I_t", number(f.I_t)},
-                         {"ptic", number(f.ptic)},
-                         {"mean_abs_range_error_m", number(f.mean_abs_range_error_m)},
-                         {"max_abs_range_error_m", number(f.max_abs_range_error_m)},
-                         {"mean_abs_speed_error_mps", number(f.mean_abs_speed_error_mps)},
-                         {"string_stability_ratio", number(f.string_stability_ratio)}});
-  }
-  return {{"policy", convoy::behaviours::to_string(r.policy)},
-          {"agents", r.agents},
-          {"seed", r.seed},
-          {"all",
-           {{"I_s", number(m.all_I_s)}, {"I_t", number(m.all_I_t)}, {"ptic", number(m.all_ptic)}}},
-          {"per_agent", per_agent},
-          {"min_separation_m", number(m.min_separation_m)},
-          {"collisions", m.collisions},
-          {"convoy_formed", r.convoy_formed},
-          {"chain", r.chain},
-          {"sim_seconds", r.sim_seconds},
-          {"wall_seconds", r.wall_seconds}};
-}
-
-std::string cell(double v, bool percent) {
-  if (!std::isfinite(v)) return "-";
-  return percent ? fmt::format("{:.0f}%", 100.0 * v) : fmt::format("{:.2f}", v);
-}
-
-void print_table(const RunResult& r) {
-  const auto& m = r.metrics;
-  std::string chain;
-  for (const auto& n : r.chain) chain += (chain.empty() ? "" : " > ") + n;
-  fmt::print("{} ({}), {} agents, seed {}, convoy formed by auction: {} [{}]\n", title(r.policy),
-             convoy::behaviours::to_string(r.policy), r.agents, r.seed,
-             r.convoy_formed ? "yes" : "NO", chain);
-  fmt::print("{:<6}{:>8}", "-", "All");
-  for (const auto& f : m.followers) fmt::print("{:>8}", fmt::format("k = {}", f.k));
-  fmt::print("\n{:<6}{:>8}", "I_s", cell(m.all_I_s, false));
-  for (const auto& f : m.followers) fmt::print("{:>8}", cell(f.I_s, false));
-  fmt::print("\n{:<6}{:>8}", "I_t", cell(m.all_I_t, false));
-  for (const auto& f : m.followers) fmt::print("{:>8}", cell(f.I_t, false));
-  fmt::print("\n{:<6}{:>8}", "PTIC", cell(m.all_ptic, true));
-  for (const auto& f : m.followers) fmt::print("{:>8}", cell(f.ptic, true));
-  fmt::print("\nmean |r_e| (m) ");
-  for (const auto& f : m.followers) fmt::print(" {:.2f}", f.mean_abs_range_error_m);
-  fmt::print("   max |r_e| (m) ");
-  for (const auto& f : m.followers) fmt::print(" {:.1f}", f.max_abs_range_error_m);
-  fmt::print(
-      "\nmin separation {:.2f} m, collisions (< 1 m) {}, {:.0f} sim s in {:.2f} wall s "
-      "({:.0f}x real time)\n\n",
-      m.min_separation_m, m.collisions, r.sim_seconds, r.wall_seconds,
-      r.sim_seconds / std::max(r.wall_seconds, 1e-9));
-}
-
-void write_csv(const std::filesystem::path& dir, const RunResult& r) {
-  const std::string policy = convoy::behaviours::to_string(r.policy);
-  {
-    auto out = fmt::output_file((dir / ("tracks_" + policy + ".csv")).string());
-    out.print("t_s,vehicle,k,x_m,y_m,heading_deg,speed_mps\n");
-    for (std::size_t k = 0; k < r.tracks.size(); ++k) {
-      const int rank = k < r.chain.size() ? static_cast<int>(k) : -1;
-      for (const auto& s : r.tracks[k].samples) {
-        out.print("{:.2f},{},{},{:.3f},{:.3f},{:.2f},{:.3f}\n", s.t_s, r.tracks[k].name, rank,
-                  s.x_m, s.y_m, s.heading_deg, s.speed_mps);
-      }
-    }
-  }
-  auto out = fmt::output_file((dir / ("range_error_" + policy + ".csv")).string());
-  out.print("t_s,k,vehicle,range_error_m,speed_error_mps,in_range,all_in_range\n");
-  const auto& m = r.metrics;
-  for (std::size_t k = 0; k < m.series.size(); ++k) {
-    for (std::size_t i = 0; i < m.series[k].size(); ++i) {
-      const auto& p = m.series[k][i];
-      out.print("{:.2f},{},{},{:.3f},{:.3f},{},{}\n", p.t_s, k + 1, m.followers[k].name,
-                p.range_error_m, p.speed_error_mps, p.in_range ? 1 : 0, m.all_in_range[i] ? 1 : 0);
-    }
-  }
-}
 
 std::vector<Policy> policies_of(const std::string& name) {
   if (name == "baseline") return {Policy::kBaseline};
@@ -201,23 +104,14 @@ int main(int argc, char** argv) {
       }
       const RunResult r = convoy::runner::run_convoy(mission, options);
       if (json) {
-        runs.push_back(to_json(r));
+        runs.push_back(convoy::runner::run_to_json(r));
       } else {
-        print_table(r);
+        convoy::runner::print_run_table(r);
       }
-      if (!out_dir.empty()) write_csv(out_dir, r);
+      if (!out_dir.empty()) convoy::runner::write_run_csv(out_dir, r);
     }
     if (json) std::cout << nlohmann::json{{"runs", runs}}.dump() << "\n";
-    if (!out_dir.empty()) {
-      const std::filesystem::path script =
-          std::filesystem::path(CONVOY_SOURCE_DIR) / "scripts" / "plot_convoy.py";
-      const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + out_dir + "'";
-      if (std::system(cmd.c_str()) != 0) {
-        std::fprintf(stderr, "convoy_bench: plotting failed (CSV files are in %s)\n",
-                     out_dir.c_str());
-        return 1;
-      }
-    }
+    if (!out_dir.empty() && !convoy::runner::plot_runs(out_dir, "convoy_bench")) return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "convoy_bench: %s\n", e.what());
     return 1;

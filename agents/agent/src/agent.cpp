@@ -140,6 +140,7 @@ void AgentParams::validate() const {
   require_positive("agent.node_report_period_s", node_report_period_s);
   require_positive("agent.status_period_s", status_period_s);
   require_positive("agent.contact_timeout_s", contact_timeout_s);
+  require_positive("agent.peer_lost_timeout_s", peer_lost_timeout_s);
 }
 
 Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
@@ -174,7 +175,7 @@ void Agent::handle(const fleet::FleetMessage& message) {
   } else if (const auto* e = std::get_if<fleet::NeighbourError>(&message)) {
     convoy_pd_->receive_neighbour_error(*e);
   } else if (const auto* n = std::get_if<fleet::NodeReport>(&message)) {
-    if (n->vehicle == params_.name) return;
+    if (n->vehicle == params_.name || lost_.count(n->vehicle) != 0) return;
     helm::Contact& c = contacts_[n->vehicle];
     if (n->stamp_s < c.stamp_s) return;  // out of order
     c = helm::Contact{n->vehicle, n->x_m, n->y_m, n->heading_deg, n->speed_mps, n->stamp_s};
@@ -188,7 +189,56 @@ void Agent::handle(const fleet::FleetMessage& message) {
   }
 }
 
+std::vector<std::string> Agent::lost_peers() const {
+  std::vector<std::string> out;
+  for (const auto& [name, c] : lost_) out.push_back(name);
+  return out;
+}
+
+void Agent::lose_peer(const std::string& name) {
+  if (name == params_.name || lost_.count(name) != 0) return;
+  const bool in_chain = auction_.rank_of(name) >= 0;
+  const auto it = contacts_.find(name);
+  if (it == contacts_.end() && !in_chain) return;  // never part of our world
+  helm::Contact wreck;
+  wreck.name = name;
+  wreck.stamp_s = -1.0;  // position unknown: not an obstacle
+  if (it != contacts_.end()) {
+    wreck = it->second;
+    contacts_.erase(it);
+  }
+  wreck.speed_mps = 0.0;  // a dead hull drifts to a stop where it was last seen
+  lost_[name] = wreck;
+  auction_.remove_vehicle(name);
+  if (role_ != Role::kFollower) return;
+  const int rank = auction_.rank_of(params_.name);
+  const std::string target = auction_.target_of(params_.name);
+  if (rank == 0 && convoy_pd_->target() == name) {
+    // The leader is gone and this vehicle heads the chain now: it drives the route.
+    const auto& task = won_task_;
+    role_ = Role::kLeader;
+    waypoint_->assign(task.points, task.laps, task.speed_mps);
+    convoy_pd_->make_leader(task.task_id);
+    return;
+  }
+  if (rank > 0 && (target != convoy_pd_->target() || rank != convoy_pd_->rank())) {
+    convoy_pd_->make_follower(target, rank);
+    baseline_->make_follower(target);
+  }
+}
+
+void Agent::check_silent_peers(double now_s) {
+  std::vector<std::string> silent;
+  for (const auto& [name, c] : contacts_) {
+    if (now_s - c.stamp_s > params_.peer_lost_timeout_s && auction_.rank_of(name) >= 0) {
+      silent.push_back(name);
+    }
+  }
+  for (const std::string& name : silent) lose_peer(name);
+}
+
 void Agent::apply(const auction::Assignment& won) {
+  won_task_ = won.task;
   if (won.leader) {
     role_ = Role::kLeader;
     waypoint_->assign(won.task.points, won.task.laps, won.task.speed_mps);
@@ -241,6 +291,8 @@ void Agent::publish_periodic(double now_s, const NavInput& nav) {
 
 frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   for (const fleet::FleetMessage& m : fleet_.take_inbox()) handle(m);
+  for (const std::string& name : fleet_.take_lost_peers()) lose_peer(name);
+  check_silent_peers(now_s);
 
   auction::AuctionEngine::Step step =
       auction_.tick(now_s, auction::Pose{nav.x_m, nav.y_m, nav.heading_deg});
@@ -266,6 +318,11 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   avoid_->set_ignored(std::move(neighbours));
 
   contact_list_.clear();
+  for (const auto& [name, wreck] : lost_) {
+    if (wreck.stamp_s >= 0.0)
+      contact_list_.push_back(
+          helm::Contact{wreck.name, wreck.x_m, wreck.y_m, wreck.heading_deg, 0.0, now_s});
+  }
   for (auto it = contacts_.begin(); it != contacts_.end();) {
     if (now_s - it->second.stamp_s > params_.contact_timeout_s) {
       it = contacts_.erase(it);

@@ -11,12 +11,35 @@ AuctionEngine::AuctionEngine(std::string self, const AuctionParams& params)
   params_.validate();
 }
 
-void AuctionEngine::learn_chain(const std::vector<std::string>& chain) {
+void AuctionEngine::learn_chain(const std::vector<std::string>& chain_in) {
+  std::vector<std::string> chain;
+  for (const std::string& n : chain_in) {
+    if (std::find(removed_.begin(), removed_.end(), n) == removed_.end()) chain.push_back(n);
+  }
   if (chain.size() > chain_.size()) chain_ = chain;
+}
+
+void AuctionEngine::remove_vehicle(const std::string& name) {
+  if (name == self_ || std::find(removed_.begin(), removed_.end(), name) != removed_.end()) return;
+  removed_.push_back(name);
+  chain_.erase(std::remove(chain_.begin(), chain_.end(), name), chain_.end());
+}
+
+std::string AuctionEngine::target_of(const std::string& name) const {
+  const auto it = std::find(chain_.begin(), chain_.end(), name);
+  if (it == chain_.end() || it == chain_.begin()) return {};
+  return *(it - 1);
+}
+
+int AuctionEngine::rank_of(const std::string& name) const {
+  const auto it = std::find(chain_.begin(), chain_.end(), name);
+  return it == chain_.end() ? -1 : static_cast<int>(it - chain_.begin());
 }
 
 void AuctionEngine::on_task(const fleet::Task& task) {
   learn_chain(task.chain);
+  max_task_id_ = std::max(max_task_id_, task.task_id);
+  if (!route_ && !task.points.empty()) route_ = task;
   if (auctions_.count(task.task_id) != 0) return;  // a re-post
   Auction a;
   a.task = task;
@@ -62,6 +85,7 @@ AuctionEngine::Step AuctionEngine::tick(double now_s, const Pose& pose) {
       continue;
     }
     a.closed = true;
+    if (a.task.issuer == self_) last_issued_close_s_ = now_s;
     if (a.bids.empty()) {
       if (a.task.kind == fleet::TaskKind::kConvoy) complete_ = true;
       continue;
@@ -83,7 +107,7 @@ AuctionEngine::Step AuctionEngine::tick(double now_s, const Pose& pose) {
     learn_chain(won.chain);
 
     fleet::Task next;
-    next.task_id = id + 1;
+    next.task_id = std::max(id, max_task_id_) + 1;
     next.kind = fleet::TaskKind::kConvoy;
     next.issuer = self_;
     next.posted_s = now_s;
@@ -99,7 +123,36 @@ AuctionEngine::Step AuctionEngine::tick(double now_s, const Pose& pose) {
     step.to_send.emplace_back(next);
     step.won = std::move(won);
   }
+  reopen(now_s, pose, step);
   return step;
+}
+
+void AuctionEngine::reopen(double now_s, const Pose& pose, Step& step) {
+  if (params_.reopen_period_s <= 0.0 || !assigned_ || chain_.empty() || chain_.back() != self_ ||
+      last_issued_close_s_ < 0.0 || now_s - last_issued_close_s_ < params_.reopen_period_s) {
+    return;
+  }
+  for (const auto& [id, a] : auctions_) {
+    if (!a.closed) return;  // an auction is still running
+  }
+  fleet::Task next;
+  next.task_id = max_task_id_ + 1;
+  next.kind = fleet::TaskKind::kConvoy;
+  next.issuer = self_;
+  next.posted_s = now_s;
+  if (route_) {
+    next.points = route_->points;
+    next.laps = route_->laps;
+    next.speed_mps = route_->speed_mps;
+  }
+  next.target = self_;
+  next.target_x_m = pose.x_m;
+  next.target_y_m = pose.y_m;
+  next.chain = chain_;
+  last_issued_close_s_ = -1.0;
+  on_task(next);
+  auctions_[next.task_id].last_send_s = now_s;
+  step.to_send.emplace_back(next);
 }
 
 }  // namespace convoy::auction

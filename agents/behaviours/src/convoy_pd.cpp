@@ -11,6 +11,9 @@ namespace {
 // Points held back while no follower is known: a generous bound on the trail a late follower
 // can still be given (10 km at 1 m spacing).
 constexpr std::size_t kMaxHeldPoints = 10000;
+// Points recently handed on, resent when the follower changes (the vehicle behind a lost one
+// then gets the trail between the two): 200 points cover the gap at any sane spacing.
+constexpr std::size_t kRecentPoints = 200;
 
 }  // namespace
 
@@ -58,7 +61,14 @@ void BhvConvoyPd::make_follower(const std::string& target, int rank) {
 
 void BhvConvoyPd::set_follower(const std::string& follower) {
   if (follower == follower_) return;
+  const bool replaced = !follower_.empty() && !follower.empty();
   follower_ = follower;
+  if (replaced) {
+    for (fleet::TrajectoryPoint p : recent_) {
+      p.recipient = follower_;
+      outgoing_.push_back(std::move(p));
+    }
+  }
   for (fleet::TrajectoryPoint& p : held_) {
     p.sender = vehicle_;
     p.recipient = follower_;
@@ -74,6 +84,8 @@ void BhvConvoyPd::emit(fleet::TrajectoryPoint point) {
     return;
   }
   point.recipient = follower_;
+  recent_.push_back(point);
+  if (recent_.size() > kRecentPoints) recent_.pop_front();
   outgoing_.push_back(std::move(point));
 }
 

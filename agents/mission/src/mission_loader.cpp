@@ -284,6 +284,7 @@ void read_auction(const pb::Auction& in, auction::AuctionParams& out) {
   if (in.has_bid_window_s()) out.bid_window_s = in.bid_window_s();
   if (in.has_rebid_period_s()) out.rebid_period_s = in.rebid_period_s();
   if (in.has_turn_radius_m()) out.turn_radius_m = in.turn_radius_m();
+  if (in.has_reopen_period_s()) out.reopen_period_s = in.reopen_period_s();
 }
 
 // Turns a parsed mission file into a validated MissionConfig; every error names the file and,

@@ -76,6 +76,21 @@ mission::MissionConfig apply_options(const mission::MissionConfig& mission, cons
   return m;
 }
 
+agent::AgentParams agent_params_for(const mission::MissionConfig& m, const std::string& name) {
+  agent::AgentParams p;
+  p.name = name;
+  p.policy = m.policy;
+  p.waypoint = m.waypoint;
+  p.convoy_pd = m.convoy_pd;
+  p.baseline = m.baseline;
+  p.collision_avoidance = m.collision_avoidance;
+  p.op_region = m.op_region;
+  p.auction = m.auction;
+  p.frontseat = m.frontseat;
+  p.frontseat.control_period_s = m.control_period_s;
+  return p;
+}
+
 RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const mission::MissionConfig m = apply_options(mission_in, options);
@@ -89,18 +104,7 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
       const hull::HullState& s = hulls.state(index);
       return std::optional<std::pair<double, double>>({s.x_m, s.y_m});
     });
-    agent::AgentParams p;
-    p.name = v.name;
-    p.policy = m.policy;
-    p.waypoint = m.waypoint;
-    p.convoy_pd = m.convoy_pd;
-    p.baseline = m.baseline;
-    p.collision_avoidance = m.collision_avoidance;
-    p.op_region = m.op_region;
-    p.auction = m.auction;
-    p.frontseat = m.frontseat;
-    p.frontseat.control_period_s = m.control_period_s;
-    agents.push_back(std::make_unique<agent::Agent>(p, port));
+    agents.push_back(std::make_unique<agent::Agent>(agent_params_for(m, v.name), port));
   }
   fleet::FleetPort& gs = bus.connect("gs");
 

@@ -40,7 +40,11 @@ struct AgentParams {
   double node_report_period_s = 0.5;
   double status_period_s = 1.0;
   double contact_timeout_s = 10.0;  ///< contacts silent this long are forgotten
-  void validate() const;            ///< throws convoy::ConfigError
+  /// A convoy member silent this long (sim s) is declared lost, as when the network reports
+  /// its participant gone: it leaves the chain and its follower closes up on the one ahead.
+  /// It stays an obstacle where it was last seen.
+  double peer_lost_timeout_s = 8.0;
+  void validate() const;  ///< throws convoy::ConfigError
 };
 
 /// Own navigation from the vehicle bus (the helm's view of it, sim-time stamped).
@@ -81,9 +85,13 @@ class Agent {
   const std::string& name() const { return params_.name; }
   const helm::Helm& helm() const { return helm_; }
   const auction::AuctionEngine& auction() const { return auction_; }
+  /// Vehicles declared lost so far.
+  std::vector<std::string> lost_peers() const;
 
  private:
   void handle(const fleet::FleetMessage& message);
+  void lose_peer(const std::string& name);
+  void check_silent_peers(double now_s);
   void apply(const auction::Assignment& won);
   void publish_periodic(double now_s, const NavInput& nav);
   std::string behaviour_states() const;
@@ -98,8 +106,10 @@ class Agent {
   behaviours::BhvConvoyBaseline* baseline_ = nullptr;
   behaviours::BhvCollisionAvoidance* avoid_ = nullptr;
   Role role_ = Role::kIdle;
+  fleet::Task won_task_;  ///< the task this vehicle won (carries the route)
   bool halted_ = false;
   std::map<std::string, helm::Contact> contacts_;
+  std::map<std::string, helm::Contact> lost_;  ///< lost vehicles, where they were last seen
   std::vector<helm::Contact> contact_list_;
   double last_node_report_s_ = -1e9;
   double last_status_s_ = -1e9;

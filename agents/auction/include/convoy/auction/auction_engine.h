@@ -12,6 +12,11 @@
 // Bids close at task.posted_s + bid_window_s (the same instant for every vehicle). Inside the
 // window bidders re-send their bid, and the issuer its task, every rebid_period_s, so that a
 // lossy radio rarely leaves two vehicles with different bid sets.
+//
+// The convoy stays open: the tail re-posts a "follow me" task every reopen_period_s after its
+// last one closed, so a late vehicle joins at the tail. A vehicle declared lost (its
+// participant gone, or silent) is taken out of the chain for good: the one behind it then
+// follows the one ahead (target_of), and a chain that loses its leader is led by the next.
 
 #include <cstdint>
 #include <map>
@@ -62,6 +67,13 @@ class AuctionEngine {
   /// True once a convoy task closed without bids: everyone is in the chain.
   bool formation_complete() const { return complete_; }
 
+  /// Takes `name` out of the chain (and out of every chain heard later).
+  void remove_vehicle(const std::string& name);
+  /// The vehicle ahead of `name` in the chain; empty for the leader or a vehicle not in it.
+  std::string target_of(const std::string& name) const;
+  /// Position of `name` in the chain (0: leader), or -1.
+  int rank_of(const std::string& name) const;
+
  private:
   struct Auction {
     fleet::Task task;
@@ -72,6 +84,7 @@ class AuctionEngine {
     bool closed = false;
   };
   void learn_chain(const std::vector<std::string>& chain);
+  void reopen(double now_s, const Pose& pose, Step& step);
 
   std::string self_;
   AuctionParams params_;
@@ -79,6 +92,10 @@ class AuctionEngine {
   bool assigned_ = false;
   bool complete_ = false;
   std::vector<std::string> chain_;
+  std::vector<std::string> removed_;
+  std::uint32_t max_task_id_ = 0;
+  double last_issued_close_s_ = -1.0;  ///< when the last task this vehicle posted closed
+  std::optional<fleet::Task> route_;   ///< the route, from the tasks heard
 };
 
 }  // namespace convoy::auction

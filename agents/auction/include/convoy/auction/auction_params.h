@@ -9,6 +9,9 @@ struct AuctionParams {
   double bid_window_s = 2.0;    ///< bids are collected for this long after a task appears
   double rebid_period_s = 0.5;  ///< bids are re-sent this often inside the window (lossy radio)
   double turn_radius_m = 5.0;   ///< Dubins-turn radius of the bid
+  /// The convoy's tail re-opens the convoy (a new "follow me" task) this long after its last
+  /// task closed, so a vehicle that starts late, or comes free, can still join. 0: never.
+  double reopen_period_s = 30.0;
   void validate(const std::string& prefix = "auction") const;
 };
 

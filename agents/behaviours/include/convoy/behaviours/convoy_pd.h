@@ -12,9 +12,11 @@
 // empty_queue_speed_fraction x u_n.
 //
 // Outgoing points (seeded or popped) are addressed to the follower; while no follower is known
-// they are held back and released, in order, once set_follower() names one.
+// they are held back and released, in order, once set_follower() names one. When the follower
+// changes (the old one was lost), the last points handed on are resent to the new one.
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -106,6 +108,7 @@ class BhvConvoyPd : public helm::Behaviour {
   double last_error_report_s_ = -1e9;
   std::vector<fleet::TrajectoryPoint> outgoing_;
   std::vector<fleet::TrajectoryPoint> held_;
+  std::deque<fleet::TrajectoryPoint> recent_;
 };
 
 }  // namespace convoy::behaviours

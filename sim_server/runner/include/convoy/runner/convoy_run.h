@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "convoy/agent/agent.h"
 #include "convoy/fleet/memory_bus.h"
 #include "convoy/metrics/convoy_metrics.h"
 #include "convoy/mission/mission_config.h"
@@ -34,6 +35,9 @@ struct RunOptions {
 /// The mission with the options applied (what a run actually uses); validated.
 mission::MissionConfig apply_options(const mission::MissionConfig& mission,
                                      const RunOptions& options);
+
+/// The agent parameters of vehicle `name` in mission m (the same in every runner).
+agent::AgentParams agent_params_for(const mission::MissionConfig& m, const std::string& name);
 
 struct RunResult {
   behaviours::Policy policy = behaviours::Policy::kPdPsc;

@@ -1,0 +1,30 @@
+#pragma once
+// The DDS settings every executable takes on its command line: which QoS profile file and
+// profile set, which participant profile, and which domains. The fleet network is domain D and
+// the vehicle bus domain D + 1, so a test can degrade one without touching the other.
+
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace convoy::dds {
+
+struct DdsOptions {
+  std::string qos_file;  ///< empty: FASTDDS_DEFAULT_PROFILES_FILE, FASTRTPS_..., then qos/
+  std::string qos_set;   ///< profile set overriding some roles, e.g. "lossy_radio"; empty: none
+  std::string participant_profile = "convoy_participant";
+  int domain = 0;  ///< fleet domain; the vehicle bus is domain + 1
+
+  int fleet_domain() const { return domain; }
+  int bus_domain() const { return domain + 1; }
+  /// Throws convoy::ConfigError naming the option and value.
+  void validate() const;
+};
+
+/// Adds --qos, --qos-set, --participant-profile and --domain to app. Defaults come from the
+/// environment when set: CONVOY_QOS_SET, CONVOY_PARTICIPANT_PROFILE, CONVOY_DOMAIN.
+void add_dds_options(CLI::App& app, DdsOptions& options);
+
+}  // namespace convoy::dds

@@ -1,0 +1,89 @@
+#pragma once
+// One DDS participant with its publisher, subscriber, topics, writers and readers, all created
+// from the QoS library's profiles and deleted together. Failures throw DdsError naming the
+// topic and the profile, never return a null entity.
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "convoy/dds/qos_library.h"
+
+namespace convoy::dds {
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+namespace fdds = eprosima::fastdds::dds;
+
+class Participant {
+ public:
+  /// Creates a participant in `domain_id` from the library's participant profile.
+  Participant(const QosLibrary& qos, int domain_id, const std::string& name);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  /// The topic `topic_name` of the generated type PubSub (registered on first use).
+  template <class PubSub>
+  fdds::Topic* topic(const std::string& topic_name) {
+    PubSub probe;
+    return make_topic(topic_name, probe.getName(), [] { return fdds::TypeSupport(new PubSub()); });
+  }
+
+  fdds::DataWriter* writer(fdds::Topic* topic, const std::string& role,
+                           fdds::DataWriterListener* listener = nullptr,
+                           const fdds::StatusMask& mask = fdds::StatusMask::none());
+  fdds::DataReader* reader(fdds::Topic* topic, const std::string& role,
+                           fdds::DataReaderListener* listener = nullptr,
+                           const fdds::StatusMask& mask = fdds::StatusMask::none());
+
+  /// True for samples this participant wrote itself (DDS delivers them to its own readers).
+  bool is_own(const fdds::SampleInfo& info) const;
+
+  fdds::DomainParticipant* get() const { return participant_; }
+  const QosLibrary& qos() const { return qos_; }
+
+ private:
+  fdds::Topic* make_topic(const std::string& topic_name, const std::string& type_name,
+                          fdds::TypeSupport (*make_type)());
+
+  const QosLibrary& qos_;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, fdds::Topic*> topics_;
+};
+
+/// Takes every sample waiting in `reader` (valid data only, own samples skipped when `self` is
+/// given); `infos`, when given, receives the matching SampleInfo of each.
+template <class T>
+std::vector<T> take_all(fdds::DataReader* reader, const Participant* self = nullptr,
+                        std::vector<fdds::SampleInfo>* infos = nullptr) {
+  std::vector<T> out;
+  T sample;
+  fdds::SampleInfo info;
+  while (reader->take_next_sample(&sample, &info) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    if (self != nullptr && self->is_own(info)) continue;
+    out.push_back(sample);
+    if (infos != nullptr) infos->push_back(info);
+  }
+  return out;
+}
+
+}  // namespace convoy::dds

@@ -1,0 +1,41 @@
+#pragma once
+// The Fast DDS XML profile file, loaded once per process before any participant exists (Fast
+// DDS reads a profile file named in the environment only at the first participant, and one
+// bad element makes it reject the whole file, so the file is loaded explicitly and every
+// profile this process will use is checked up front).
+//
+// Profiles are named "<role>_writer" / "<role>_reader" (roles in topics.h); with a profile set
+// S, "S.<role>_writer" is used where the file has it. Every failure is a ConfigError naming the
+// file and the profile.
+
+#include <string>
+#include <vector>
+
+#include "convoy/dds/dds_options.h"
+
+namespace convoy::dds {
+
+class QosLibrary {
+ public:
+  /// Resolves the file (--qos, else FASTDDS_DEFAULT_PROFILES_FILE, else
+  /// FASTRTPS_DEFAULT_PROFILES_FILE, else qos/convoy_qos.xml beside the build), loads it, and
+  /// checks the participant profile and the writer/reader profiles of `roles`.
+  static QosLibrary load(const DdsOptions& options, const std::vector<std::string>& roles);
+
+  const std::string& file() const { return file_; }
+  const std::string& participant_profile() const { return participant_profile_; }
+  std::string writer_profile(const std::string& role) const;
+  std::string reader_profile(const std::string& role) const;
+
+ private:
+  std::string resolve(const std::string& role, const char* suffix) const;
+  std::string file_;
+  std::string set_;
+  std::string participant_profile_;
+};
+
+/// The qos/convoy_qos.xml that ships with the project: next to build/bin (../../qos), in an
+/// install (../qos), or in the source tree this was built from. Empty when none exists.
+std::string default_qos_file();
+
+}  // namespace convoy::dds

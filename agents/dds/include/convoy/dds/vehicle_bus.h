@@ -1,0 +1,93 @@
+#pragma once
+// The vehicle bus on DDS (the onboard frontseat link, one pair of topics per hull): the agent
+// side reads its hull's navigation and writes thruster commands; the sim server side writes
+// every hull's navigation and the clock and reads every hull's commands. Received samples are
+// checked here (finite, in range); rejected ones are counted and never used.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+
+#include "convoy/agent/agent.h"
+#include "convoy/dds/participant.h"
+#include "convoy/frontseat/thrust_mixer.h"
+
+namespace convoy::dds {
+
+/// Plausibility of a navigation sample: finite, |x|,|y| <= 1e6 m, heading in [0, 360],
+/// |speed| <= 50 m/s, |yaw rate| <= 720 deg/s, stamp >= 0.
+bool valid_nav(const agent::NavInput& nav);
+/// Plausibility of a thruster command: finite, each side in [-100, 100] %, stamp >= 0.
+bool valid_thrust(double left_pct, double right_pct, double stamp_s);
+
+class AgentBusLink {
+ public:
+  AgentBusLink(Participant& participant, const std::string& vehicle);
+  ~AgentBusLink();
+  /// The newest navigation sample that arrives within timeout_s of wall time (older ones in
+  /// the same batch are skipped: the control loop wants the latest).
+  std::optional<agent::NavInput> wait_nav(double timeout_s);
+  void send(const frontseat::ThrusterPair& command, double stamp_s);
+  std::uint64_t rejected() const { return rejected_; }
+
+ private:
+  Participant& participant_;
+  std::string vehicle_;
+  fdds::DataReader* nav_r_ = nullptr;
+  fdds::DataWriter* cmd_w_ = nullptr;
+  fdds::WaitSet waitset_;
+  std::uint64_t rejected_ = 0;
+};
+
+struct HullCommand {
+  std::size_t index = 0;
+  double left_pct = 0.0;
+  double right_pct = 0.0;
+  double stamp_s = 0.0;
+};
+
+class SimBusLink {
+ public:
+  SimBusLink(Participant& participant, const std::vector<std::string>& vehicles);
+  void publish_nav(std::size_t index, const agent::NavInput& nav, double course_over_ground_deg);
+  /// The newest valid command per hull since the last call.
+  std::vector<HullCommand> take_commands();
+  std::uint64_t rejected() const { return rejected_; }
+
+ private:
+  Participant& participant_;
+  std::vector<std::string> vehicles_;
+  std::vector<fdds::DataWriter*> nav_w_;
+  std::vector<fdds::DataReader*> cmd_r_;
+  std::uint64_t rejected_ = 0;
+};
+
+/// Writes the sim clock on one participant (the sim server writes it on both networks).
+class ClockWriter {
+ public:
+  explicit ClockWriter(Participant& participant);
+  void publish(double sim_time_s, double warp, std::uint64_t step);
+
+ private:
+  fdds::DataWriter* writer_ = nullptr;
+};
+
+/// Reads the sim clock (ground station, tools). Invalid samples are ignored.
+class ClockReader {
+ public:
+  explicit ClockReader(Participant& participant);
+  /// The newest sim time seen, waiting up to timeout_s of wall time for one if none yet.
+  std::optional<double> now_s(double timeout_s);
+  double warp() const { return warp_; }
+
+ private:
+  fdds::DataReader* reader_ = nullptr;
+  fdds::WaitSet waitset_;
+  std::optional<double> last_s_;
+  double warp_ = 1.0;
+};
+
+}  // namespace convoy::dds

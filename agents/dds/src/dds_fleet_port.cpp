@@ -1,0 +1,211 @@
+#include "convoy/dds/dds_fleet_port.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
+
+#include "convoy/dds/topics.h"
+#include "convoy/dds/wire.h"
+#include "convoy_typesPubSubTypes.h"
+
+namespace convoy::dds {
+
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+template <class W>
+std::uint32_t serialized_bytes(fdds::DataWriter* writer, W& sample) {
+  return writer->get_type()->getSerializedSizeProvider(&sample)();
+}
+
+}  // namespace
+
+// Maps node-report writers to vehicles as their samples arrive, and turns a writer's lost
+// liveliness into the vehicle's name (called on a DDS thread).
+class DdsFleetPort::NodeReportListener : public fdds::DataReaderListener {
+ public:
+  // A writer that stops asserting liveliness (a killed process), or one that goes away.
+  void on_liveliness_changed(fdds::DataReader*,
+                             const fdds::LivelinessChangedStatus& status) override {
+    if (status.not_alive_count_change > 0 || status.alive_count_change < 0) {
+      lose(status.last_publication_handle);
+    }
+  }
+  void on_subscription_matched(fdds::DataReader*,
+                               const fdds::SubscriptionMatchedStatus& status) override {
+    if (status.current_count_change < 0) lose(status.last_publication_handle);
+  }
+  void lose(const fdds::InstanceHandle_t& writer) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = writers.find(writer);
+    if (it == writers.end()) return;
+    lost.push_back(it->second);
+    writers.erase(it);
+  }
+  std::mutex mutex;
+  std::map<fdds::InstanceHandle_t, std::string> writers;
+  std::vector<std::string> lost;
+};
+
+DdsFleetPort::DdsFleetPort(Participant& p, std::string self)
+    : participant_(p), self_(std::move(self)), report_listener_(new NodeReportListener) {
+  auto* points = p.topic<convoy_idl::TrajectoryPointPubSubType>(kTrajectoryPointTopic);
+  auto* errors = p.topic<convoy_idl::NeighbourErrorPubSubType>(kNeighbourErrorTopic);
+  auto* reports = p.topic<convoy_idl::NodeReportPubSubType>(kNodeReportTopic);
+  auto* tasks = p.topic<convoy_idl::TaskPubSubType>(kTaskTopic);
+  auto* bids = p.topic<convoy_idl::BidPubSubType>(kBidTopic);
+  auto* status = p.topic<convoy_idl::ConvoyStatusPubSubType>(kConvoyStatusTopic);
+  auto* commands = p.topic<convoy_idl::GroundCommandPubSubType>(kGroundCommandTopic);
+  point_w_ = p.writer(points, kRoleTrajectoryPoint);
+  error_w_ = p.writer(errors, kRoleNeighbourError);
+  report_w_ = p.writer(reports, kRoleNodeReport);
+  task_w_ = p.writer(tasks, kRoleTask);
+  bid_w_ = p.writer(bids, kRoleBid);
+  status_w_ = p.writer(status, kRoleConvoyStatus);
+  command_w_ = p.writer(commands, kRoleGroundCommand);
+  point_r_ = p.reader(points, kRoleTrajectoryPoint);
+  error_r_ = p.reader(errors, kRoleNeighbourError);
+  report_r_ =
+      p.reader(reports, kRoleNodeReport, report_listener_.get(),
+               fdds::StatusMask::liveliness_changed() << fdds::StatusMask::subscription_matched());
+  task_r_ = p.reader(tasks, kRoleTask);
+  bid_r_ = p.reader(bids, kRoleBid);
+  status_r_ = p.reader(status, kRoleConvoyStatus);
+  command_r_ = p.reader(commands, kRoleGroundCommand);
+  for (fdds::DataReader* r :
+       {point_r_, error_r_, report_r_, task_r_, bid_r_, status_r_, command_r_}) {
+    r->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
+    waitset_.attach_condition(r->get_statuscondition());
+  }
+}
+
+DdsFleetPort::~DdsFleetPort() {
+  // Listeners must not fire into a destroyed object: detach before the members go.
+  if (report_r_ != nullptr) report_r_->set_listener(nullptr);
+  for (fdds::DataReader* r :
+       {point_r_, error_r_, report_r_, task_r_, bid_r_, status_r_, command_r_}) {
+    if (r != nullptr) waitset_.detach_condition(r->get_statuscondition());
+  }
+}
+
+void DdsFleetPort::flush_points() {
+  while (!pending_points_.empty()) {
+    convoy_idl::TrajectoryPoint w = to_wire(pending_points_.front());
+    if (point_w_->write(&w) != true) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++counters_.write_failures;
+      return;  // history full: try again on the next call
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++counters_.published;
+    ++counters_.published_by_kind["trajectory_point"];
+    counters_.published_bytes += serialized_bytes(point_w_, w);
+    pending_points_.pop_front();
+  }
+}
+
+void DdsFleetPort::publish(const fleet::FleetMessage& message) {
+  if (const auto* p = std::get_if<fleet::TrajectoryPoint>(&message)) {
+    pending_points_.push_back(*p);
+    flush_points();
+    return;
+  }
+  std::uint32_t bytes = 0;
+  auto send = [&bytes](fdds::DataWriter* writer, auto wire) {
+    writer->write(&wire);
+    bytes = serialized_bytes(writer, wire);
+  };
+  std::visit(
+      [&](const auto& m) {
+        using T = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<T, fleet::NeighbourError>) send(error_w_, to_wire(m));
+        if constexpr (std::is_same_v<T, fleet::NodeReport>) send(report_w_, to_wire(m));
+        if constexpr (std::is_same_v<T, fleet::Task>) send(task_w_, to_wire(m));
+        if constexpr (std::is_same_v<T, fleet::Bid>) send(bid_w_, to_wire(m));
+        if constexpr (std::is_same_v<T, fleet::ConvoyStatus>) send(status_w_, to_wire(m));
+        if constexpr (std::is_same_v<T, fleet::GroundCommand>) {
+          send(command_w_, to_wire(m, self_));
+        }
+      },
+      message);
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++counters_.published;
+  ++counters_.published_by_kind[fleet::kind_name(message)];
+  counters_.published_bytes += bytes;
+}
+
+std::vector<fleet::FleetMessage> DdsFleetPort::take_inbox() {
+  flush_points();
+  std::vector<fleet::FleetMessage> inbox;
+  auto add = [&inbox](auto samples) {
+    for (const auto& s : samples) inbox.emplace_back(from_wire(s));
+  };
+  add(take_all<convoy_idl::TaskPubSubType::type>(task_r_, &participant_));
+  add(take_all<convoy_idl::BidPubSubType::type>(bid_r_, &participant_));
+  add(take_all<convoy_idl::TrajectoryPointPubSubType::type>(point_r_, &participant_));
+  add(take_all<convoy_idl::NeighbourErrorPubSubType::type>(error_r_, &participant_));
+  add(take_all<convoy_idl::ConvoyStatusPubSubType::type>(status_r_, &participant_));
+  add(take_all<convoy_idl::GroundCommandPubSubType::type>(command_r_, &participant_));
+
+  // Node reports by hand: their infos map writers to vehicles, and an instance whose writers
+  // are all gone means that vehicle left.
+  convoy_idl::NodeReport report;
+  fdds::SampleInfo info;
+  while (report_r_->take_next_sample(&report, &info) == ReturnCode_t::RETCODE_OK) {
+    if (participant_.is_own(info)) continue;
+    if (info.valid_data) {
+      {
+        std::lock_guard<std::mutex> lock(report_listener_->mutex);
+        report_listener_->writers[info.publication_handle] = report.vehicle();
+      }
+      inbox.emplace_back(from_wire(report));
+    } else if (info.instance_state != fdds::ALIVE_INSTANCE_STATE) {
+      convoy_idl::NodeReport key;
+      if (report_r_->get_key_value(&key, info.instance_handle) == ReturnCode_t::RETCODE_OK) {
+        std::lock_guard<std::mutex> lock(report_listener_->mutex);
+        report_listener_->lost.push_back(key.vehicle());
+      }
+    }
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.received += inbox.size();
+  return inbox;
+}
+
+std::vector<std::string> DdsFleetPort::take_lost_peers() {
+  std::lock_guard<std::mutex> lock(report_listener_->mutex);
+  std::vector<std::string> out;
+  out.swap(report_listener_->lost);
+  return out;
+}
+
+void DdsFleetPort::wait_for_data(double timeout_s) {
+  fdds::ConditionSeq active;
+  const double whole = std::floor(timeout_s);
+  waitset_.wait(active, eprosima::fastrtps::Duration_t(
+                            static_cast<std::int32_t>(whole),
+                            static_cast<std::uint32_t>((timeout_s - whole) * 1e9)));
+}
+
+void DdsFleetPort::wait_for_acknowledgments(double timeout_s) {
+  const double whole = std::floor(timeout_s);
+  const eprosima::fastrtps::Duration_t d(static_cast<std::int32_t>(whole),
+                                         static_cast<std::uint32_t>((timeout_s - whole) * 1e9));
+  for (fdds::DataWriter* w : {point_w_, task_w_, bid_w_, command_w_})
+    w->wait_for_acknowledgments(d);
+}
+
+FleetPortCounters DdsFleetPort::counters() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counters_;
+}
+
+int DdsFleetPort::matched_point_readers() const {
+  fdds::PublicationMatchedStatus s;
+  point_w_->get_publication_matched_status(s);
+  return s.current_count;
+}
+
+}  // namespace convoy::dds

@@ -1,0 +1,90 @@
+#include "convoy/dds/participant.h"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+namespace convoy::dds {
+
+using eprosima::fastrtps::types::ReturnCode_t;
+
+Participant::Participant(const QosLibrary& qos, int domain_id, const std::string& name)
+    : qos_(qos) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos pq;
+  if (factory->get_participant_qos_from_profile(qos.participant_profile(), pq) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError("dds: participant profile '" + qos.participant_profile() + "' not found in " +
+                   qos.file());
+  }
+  pq.name(name);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), pq);
+  if (participant_ == nullptr) {
+    throw DdsError("dds: cannot create participant '" + name + "' in domain " +
+                   std::to_string(domain_id) + " with profile '" + qos.participant_profile() +
+                   "' from " + qos.file());
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    factory->delete_participant(participant_);
+    throw DdsError("dds: cannot create the publisher/subscriber of '" + name + "'");
+  }
+}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* Participant::make_topic(const std::string& topic_name, const std::string& type_name,
+                                     fdds::TypeSupport (*make_type)()) {
+  const auto it = topics_.find(topic_name);
+  if (it != topics_.end()) return it->second;
+  if (participant_->find_type(type_name).empty()) {
+    if (make_type().register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw DdsError("dds: cannot register type " + type_name);
+    }
+  }
+  fdds::Topic* t = participant_->create_topic(topic_name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw DdsError("dds: cannot create topic " + topic_name);
+  topics_[topic_name] = t;
+  return t;
+}
+
+fdds::DataWriter* Participant::writer(fdds::Topic* topic, const std::string& role,
+                                      fdds::DataWriterListener* listener,
+                                      const fdds::StatusMask& mask) {
+  const std::string profile = qos_.writer_profile(role);
+  fdds::DataWriterQos q;
+  if (publisher_->get_datawriter_qos_from_profile(profile, q) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("dds: writer profile '" + profile + "' not found in " + qos_.file());
+  }
+  fdds::DataWriter* w = publisher_->create_datawriter(topic, q, listener, mask);
+  if (w == nullptr) {
+    throw DdsError("dds: cannot create a writer on " + topic->get_name() + " with profile '" +
+                   profile + "' from " + qos_.file() + " (inconsistent QoS?)");
+  }
+  return w;
+}
+
+fdds::DataReader* Participant::reader(fdds::Topic* topic, const std::string& role,
+                                      fdds::DataReaderListener* listener,
+                                      const fdds::StatusMask& mask) {
+  const std::string profile = qos_.reader_profile(role);
+  fdds::DataReaderQos q;
+  if (subscriber_->get_datareader_qos_from_profile(profile, q) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("dds: reader profile '" + profile + "' not found in " + qos_.file());
+  }
+  fdds::DataReader* r = subscriber_->create_datareader(topic, q, listener, mask);
+  if (r == nullptr) {
+    throw DdsError("dds: cannot create a reader on " + topic->get_name() + " with profile '" +
+                   profile + "' from " + qos_.file() + " (inconsistent QoS?)");
+  }
+  return r;
+}
+
+bool Participant::is_own(const fdds::SampleInfo& info) const {
+  return info.sample_identity.writer_guid().guidPrefix == participant_->guid().guidPrefix;
+}
+
+}  // namespace convoy::dds

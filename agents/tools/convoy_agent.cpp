@@ -1,0 +1,121 @@
+// convoy_agent: one vehicle of the convoy as its own pair of DDS participants — fleet network
+// (points, neighbour errors, node reports, tasks, bids, status, ground commands) and vehicle
+// bus (its hull's navigation in, thruster commands out). The autonomy is the same Agent as in
+// convoy_bench; it ticks once per navigation sample, on the sim server's clock.
+
+#include <sys/resource.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "convoy/common/shutdown.h"
+#include "convoy/dds/dds_fleet_port.h"
+#include "convoy/dds/topics.h"
+#include "convoy/dds/vehicle_bus.h"
+#include "convoy/mission/mission_loader.h"
+#include "convoy/runner/convoy_run.h"
+
+namespace {
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+convoy::behaviours::Policy policy_of(const std::string& name) {
+  if (name == "baseline") return convoy::behaviours::Policy::kBaseline;
+  if (name == "pd") return convoy::behaviours::Policy::kPd;
+  return convoy::behaviours::Policy::kPdPsc;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"One convoy vehicle as a DDS participant"};
+  std::string name;
+  std::string mission_path = "missions/stress_circuit.pbtxt";
+  std::string policy;
+  bool verbose = false;
+  convoy::dds::DdsOptions dds;
+  app.add_option("--name", name, "vehicle name (one of the mission's vehicles)")->required();
+  app.add_option("--mission", mission_path, "mission file (protobuf text format)")
+      ->capture_default_str();
+  app.add_option("--policy", policy, "baseline, pd or pd_psc (default: the mission's)")
+      ->check(CLI::IsMember({"baseline", "pd", "pd_psc"}));
+  app.add_flag("--verbose", verbose, "log role changes");
+  convoy::dds::add_dds_options(app, dds);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "convoy_agent: %s\n", e.what());
+    return 2;
+  }
+
+  try {
+    convoy::install_shutdown_handlers();
+    convoy::mission::MissionConfig m = convoy::mission::load_mission(mission_path);
+    if (!policy.empty()) m.policy = policy_of(policy);
+    bool known = false;
+    for (const auto& v : m.vehicles) known |= v.name == name;
+    if (!known) {
+      std::fprintf(stderr, "convoy_agent: --name '%s' is not a vehicle of %s\n", name.c_str(),
+                   mission_path.c_str());
+      return 2;
+    }
+    std::vector<std::string> roles = convoy::dds::all_roles();
+    const auto qos = convoy::dds::QosLibrary::load(dds, roles);
+    convoy::dds::Participant fleet(qos, dds.fleet_domain(), "agent_" + name);
+    convoy::dds::Participant bus(qos, dds.bus_domain(), "agent_" + name + "_bus");
+    convoy::dds::DdsFleetPort port(fleet, name);
+    convoy::dds::AgentBusLink link(bus, name);
+    convoy::agent::Agent agent(convoy::runner::agent_params_for(m, name), port);
+
+    const auto wall_start = std::chrono::steady_clock::now();
+    const double cpu_start = cpu_seconds();
+    double last_stamp_s = -1.0;
+    double first_stamp_s = -1.0;
+    std::uint64_t ticks = 0;
+    convoy::agent::Role last_role = convoy::agent::Role::kIdle;
+    while (!convoy::shutdown_requested()) {
+      const auto nav = link.wait_nav(0.2);
+      if (!nav || nav->stamp_s <= last_stamp_s) continue;
+      last_stamp_s = nav->stamp_s;
+      if (first_stamp_s < 0.0) first_stamp_s = nav->stamp_s;
+      const convoy::frontseat::ThrusterPair cmd = agent.tick(nav->stamp_s, *nav);
+      link.send(cmd, nav->stamp_s);
+      ++ticks;
+      const auto& snap = agent.snapshot();
+      if (verbose && snap.role != last_role) {
+        std::fprintf(stderr, "convoy_agent %s: t = %.1f s, %s%s%s\n", name.c_str(), nav->stamp_s,
+                     convoy::agent::to_string(snap.role), snap.target.empty() ? "" : " of ",
+                     snap.target.c_str());
+      }
+      last_role = snap.role;
+    }
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const auto c = port.counters();
+    std::fprintf(stderr,
+                 "convoy_agent %s: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f ticks=%llu "
+                 "published=%llu published_bytes=%llu received=%llu rejected=%llu "
+                 "rejected_nav=%llu\n",
+                 name.c_str(), first_stamp_s < 0.0 ? 0.0 : last_stamp_s - first_stamp_s, wall_s,
+                 cpu_seconds() - cpu_start, static_cast<unsigned long long>(ticks),
+                 static_cast<unsigned long long>(c.published),
+                 static_cast<unsigned long long>(c.published_bytes),
+                 static_cast<unsigned long long>(c.received),
+                 static_cast<unsigned long long>(agent.rejected().total()),
+                 static_cast<unsigned long long>(link.rejected()));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "convoy_agent: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

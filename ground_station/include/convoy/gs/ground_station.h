@@ -1,0 +1,38 @@
+#pragma once
+// The ground station's DDS node: one fleet-domain participant with the fleet port (as "gs")
+// and the sim clock. Every time it stamps is sim time from the clock.
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "convoy/dds/dds_fleet_port.h"
+#include "convoy/dds/vehicle_bus.h"
+#include "convoy/fleet/messages.h"
+
+namespace convoy::gs {
+
+class GroundStation {
+ public:
+  explicit GroundStation(const dds::DdsOptions& options);
+
+  /// Sim time now; waits up to timeout_s of wall time for the first clock sample and throws
+  /// std::runtime_error when none comes (no sim server on this domain).
+  double now_s(double timeout_s = 10.0);
+  /// Takes every fleet sample waiting, waiting up to timeout_s of wall time for one.
+  std::vector<fleet::FleetMessage> poll(double timeout_s);
+  void publish(const fleet::FleetMessage& message) { port_.publish(message); }
+  /// Waits (wall time) until every matched reader acknowledged what was published, or timeout.
+  void flush(double timeout_s);
+  int fleet_domain() const { return options_.fleet_domain(); }
+
+ private:
+  dds::DdsOptions options_;
+  dds::QosLibrary qos_;
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<dds::DdsFleetPort> port_ptr_;
+  dds::DdsFleetPort& port_;
+  std::unique_ptr<dds::ClockReader> clock_;
+};
+
+}  // namespace convoy::gs

@@ -1,0 +1,53 @@
+#include "convoy/gs/ground_station.h"
+
+#include <stdexcept>
+
+#include "convoy/dds/topics.h"
+
+namespace convoy::gs {
+
+namespace {
+
+std::vector<std::string> gs_roles() {
+  return {dds::kRoleTrajectoryPoint,
+          dds::kRoleNeighbourError,
+          dds::kRoleNodeReport,
+          dds::kRoleTask,
+          dds::kRoleBid,
+          dds::kRoleConvoyStatus,
+          dds::kRoleGroundCommand,
+          dds::kRoleSimClock};
+}
+
+}  // namespace
+
+GroundStation::GroundStation(const dds::DdsOptions& options)
+    : options_(options),
+      qos_(dds::QosLibrary::load(options, gs_roles())),
+      participant_(std::make_unique<dds::Participant>(qos_, options.fleet_domain(), "convoy_gs")),
+      port_ptr_(std::make_unique<dds::DdsFleetPort>(*participant_, "gs")),
+      port_(*port_ptr_),
+      clock_(std::make_unique<dds::ClockReader>(*participant_)) {}
+
+double GroundStation::now_s(double timeout_s) {
+  const auto t = clock_->now_s(timeout_s);
+  if (!t) {
+    throw std::runtime_error("no sim clock on fleet domain " +
+                             std::to_string(options_.fleet_domain()) +
+                             " (is sim_server running with the same --domain?)");
+  }
+  return *t;
+}
+
+std::vector<fleet::FleetMessage> GroundStation::poll(double timeout_s) {
+  auto inbox = port_.take_inbox();
+  if (!inbox.empty()) return inbox;
+  port_.wait_for_data(timeout_s);
+  return port_.take_inbox();
+}
+
+void GroundStation::flush(double timeout_s) {
+  port_.wait_for_acknowledgments(timeout_s);
+}
+
+}  // namespace convoy::gs

@@ -1,0 +1,103 @@
+#include "convoy/gs/log_report.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "convoy/common/angles.h"
+
+namespace convoy::gs {
+
+namespace {
+
+behaviours::Policy policy_of(const std::string& name) {
+  if (name == "baseline") return behaviours::Policy::kBaseline;
+  if (name == "pd") return behaviours::Policy::kPd;
+  return behaviours::Policy::kPdPsc;
+}
+
+metrics::TrackSample interpolate(const fleet::NodeReport& a, const fleet::NodeReport& b, double t) {
+  const double span = b.stamp_s - a.stamp_s;
+  const double f = span > 0.0 ? std::clamp((t - a.stamp_s) / span, 0.0, 1.0) : 0.0;
+  const double dpsi = wrap_deg_180(b.heading_deg - a.heading_deg);
+  return {t, a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m),
+          wrap_deg_360(a.heading_deg + f * dpsi), a.speed_mps + f * (b.speed_mps - a.speed_mps)};
+}
+
+}  // namespace
+
+runner::RunResult report_from_log(const FleetLog& log, const ReportOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  double start_s = -1.0;
+  double end_s = -1.0;
+  std::vector<std::string> chain;
+  std::map<std::string, std::vector<fleet::NodeReport>> reports;
+  for (const LoggedMessage& m : log.messages) {
+    if (const auto* t = std::get_if<fleet::Task>(&m.message)) {
+      if (t->kind == fleet::TaskKind::kWaypoint && start_s < 0.0) start_s = t->posted_s;
+      if (t->chain.size() > chain.size()) chain = t->chain;
+    } else if (const auto* s = std::get_if<fleet::ConvoyStatus>(&m.message)) {
+      if (end_s < 0.0 && s->role == "leader" &&
+          s->behaviours.find("waypoint:complete") != std::string::npos) {
+        end_s = s->stamp_s;
+      }
+    } else if (const auto* n = std::get_if<fleet::NodeReport>(&m.message)) {
+      reports[n->vehicle].push_back(*n);
+    }
+  }
+  if (start_s < 0.0) throw std::runtime_error("report: the log holds no waypoint task");
+  if (reports.empty()) throw std::runtime_error("report: the log holds no node report");
+  double last_report_s = 0.0;
+  for (auto& [name, list] : reports) {
+    std::sort(list.begin(), list.end(),
+              [](const auto& a, const auto& b) { return a.stamp_s < b.stamp_s; });
+    last_report_s = std::max(last_report_s, list.back().stamp_s);
+  }
+  if (end_s < 0.0) end_s = last_report_s;
+
+  runner::RunResult r;
+  r.policy = policy_of(log.header.policy());
+  r.agents = log.header.vehicles();
+  r.seed = log.header.seed();
+  r.ideal_range_m = log.header.ideal_range_m();
+  r.chain = chain;
+  r.sim_seconds = end_s;
+
+  auto track_of = [&](const std::string& name) {
+    metrics::VehicleTrack track;
+    track.name = name;
+    const auto it = reports.find(name);
+    if (it == reports.end()) return track;
+    const auto& list = it->second;
+    std::size_t j = 0;
+    for (double t = start_s; t <= end_s + 1e-9; t += options.sample_period_s) {
+      while (j + 1 < list.size() && list[j + 1].stamp_s <= t) ++j;
+      const fleet::NodeReport& a = list[j];
+      const fleet::NodeReport& b = j + 1 < list.size() ? list[j + 1] : list[j];
+      track.samples.push_back(interpolate(a, b, t));
+    }
+    return track;
+  };
+  for (const std::string& name : chain) r.tracks.push_back(track_of(name));
+  for (const auto& [name, list] : reports) {
+    if (std::find(chain.begin(), chain.end(), name) == chain.end())
+      r.tracks.push_back(track_of(name));
+  }
+  bool all_tracked = true;
+  for (std::size_t k = 0; k < chain.size(); ++k) all_tracked &= !r.tracks[k].samples.empty();
+  r.convoy_formed = all_tracked && static_cast<int>(chain.size()) == r.agents && r.agents >= 2;
+  if (chain.size() >= 2 && all_tracked) {
+    metrics::MetricsParams mp;
+    mp.ideal_range_m = r.ideal_range_m;
+    const std::vector<metrics::VehicleTrack> ordered(
+        r.tracks.begin(), r.tracks.begin() + static_cast<std::ptrdiff_t>(chain.size()));
+    r.metrics = metrics::compute_convoy_metrics(ordered, mp);
+  }
+  r.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+}  // namespace convoy::gs

@@ -1,0 +1,413 @@
+// convoy_gs: the ground station. Posts waypoint and convoy tasks, shows the live convoy status,
+// logs every fleet topic to a protobuf length-delimited file, reports a log's metrics (the same
+// table and JSON as convoy_bench), halts and resumes the fleet, and offers all of it at an
+// interactive prompt (console).
+
+#include <editline/readline.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "convoy/common/shutdown.h"
+#include "convoy/gs/fleet_log.h"
+#include "convoy/gs/ground_station.h"
+#include "convoy/gs/log_report.h"
+#include "convoy/gs/status_board.h"
+#include "convoy/mission/mission_loader.h"
+#include "convoy/runner/run_report.h"
+
+namespace {
+
+using convoy::gs::GroundStation;
+
+struct Settings {
+  convoy::dds::DdsOptions dds;
+  std::string mission_path = "missions/stress_circuit.pbtxt";
+};
+
+struct TaskArgs {
+  std::string points;
+  double speed_mps = -1.0;
+  int laps = 0;
+  std::string target;
+};
+struct StatusArgs {
+  bool once = false;
+  bool until_complete = false;
+  double period_s = 1.0;
+};
+struct LogArgs {
+  std::string out;
+  bool until_complete = false;
+  double duration_s = -1.0;
+  double grace_s = 3.0;
+};
+struct ReportArgs {
+  std::string file;
+  bool json = false;
+  std::string out;
+};
+
+// The DDS node is made on first use, so that `report` and `--help` need no network.
+class Station {
+ public:
+  explicit Station(const Settings& s) : settings_(s) {}
+  GroundStation& get() {
+    if (!gs_) gs_ = std::make_unique<GroundStation>(settings_.dds);
+    return *gs_;
+  }
+
+ private:
+  Settings settings_;
+  std::unique_ptr<GroundStation> gs_;
+};
+
+convoy::mission::MissionConfig mission_of(const Settings& s) {
+  return convoy::mission::load_mission(s.mission_path);
+}
+
+// Posts a task and re-posts it every rebid period until its bid window closes (the auction's
+// issuer duty), then waits for the winner to report its new role.
+int post_task(Station& station, const Settings& s, convoy::fleet::Task task) {
+  const auto m = mission_of(s);
+  GroundStation& gs = station.get();
+  task.issuer = "gs";
+  task.posted_s = gs.now_s();
+  const double close_s = task.posted_s + m.auction.bid_window_s;
+  double last_post_s = -1e9;
+  convoy::gs::StatusBoard board;
+  std::string winner;
+  const double give_up_s = close_s + 30.0;
+  for (double now = task.posted_s; !convoy::shutdown_requested(); now = gs.now_s()) {
+    if (now < close_s && now - last_post_s >= m.auction.rebid_period_s) {
+      gs.publish(task);
+      last_post_s = now;
+    }
+    for (const auto& msg : gs.poll(0.05)) {
+      if (const auto* st = std::get_if<convoy::fleet::ConvoyStatus>(&msg)) {
+        const bool won = task.kind == convoy::fleet::TaskKind::kWaypoint
+                             ? st->role == "leader"
+                             : st->role == "follower" && st->target == task.target;
+        if (won && winner.empty()) winner = st->vehicle;
+      }
+    }
+    if (!winner.empty() && now >= close_s) break;
+    if (now > give_up_s) break;
+  }
+  gs.flush(2.0);
+  if (winner.empty()) {
+    std::printf("task %u posted at t = %.1f s; no vehicle took it\n", task.task_id, task.posted_s);
+    return 1;
+  }
+  std::printf("task %u posted at t = %.1f s; won by %s\n", task.task_id, task.posted_s,
+              winner.c_str());
+  return 0;
+}
+
+int task_waypoint(Station& station, const Settings& s, const TaskArgs& a) {
+  const auto m = mission_of(s);
+  convoy::fleet::Task t;
+  t.task_id = 1;
+  t.kind = convoy::fleet::TaskKind::kWaypoint;
+  t.points = a.points.empty() ? m.waypoint.points
+                              : convoy::mission::parse_point_string(a.points, "--points");
+  t.speed_mps = a.speed_mps > 0.0 ? a.speed_mps : m.waypoint.speed_mps;
+  t.laps = a.laps > 0 ? a.laps : m.waypoint.laps;
+  return post_task(station, s, t);
+}
+
+// A convoy task behind `target` (default: the tail of the longest chain heard), for vehicles
+// not yet in the convoy. Ids in the ground station's own range keep clear of the agents'.
+int task_convoy(Station& station, const Settings& s, const TaskArgs& a) {
+  GroundStation& gs = station.get();
+  std::vector<std::string> chain;
+  std::map<std::string, convoy::fleet::NodeReport> reports;
+  std::uint32_t max_id = 0;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(1500);
+  while (std::chrono::steady_clock::now() < until) {
+    for (const auto& msg : gs.poll(0.05)) {
+      if (const auto* t = std::get_if<convoy::fleet::Task>(&msg)) {
+        if (t->chain.size() > chain.size()) chain = t->chain;
+        max_id = std::max(max_id, t->task_id);
+      } else if (const auto* n = std::get_if<convoy::fleet::NodeReport>(&msg)) {
+        reports[n->vehicle] = *n;
+      }
+    }
+  }
+  convoy::fleet::Task t;
+  t.kind = convoy::fleet::TaskKind::kConvoy;
+  t.task_id = std::max<std::uint32_t>(max_id + 1, 1u << 30);
+  t.target = a.target.empty() ? (chain.empty() ? std::string() : chain.back()) : a.target;
+  if (t.target.empty()) {
+    std::fprintf(stderr, "convoy_gs: task convoy: no convoy heard yet; give --target NAME\n");
+    return 2;
+  }
+  const auto it = reports.find(t.target);
+  if (it == reports.end()) {
+    std::fprintf(stderr, "convoy_gs: task convoy: --target '%s' is not reporting\n",
+                 t.target.c_str());
+    return 2;
+  }
+  t.target_x_m = it->second.x_m;
+  t.target_y_m = it->second.y_m;
+  const auto pos = std::find(chain.begin(), chain.end(), t.target);
+  t.chain.assign(chain.begin(), pos == chain.end() ? chain.end() : pos + 1);
+  if (pos == chain.end()) t.chain.push_back(t.target);
+  return post_task(station, s, t);
+}
+
+int status(Station& station, const StatusArgs& a) {
+  GroundStation& gs = station.get();
+  convoy::gs::StatusBoard board;
+  const bool tty = ::isatty(STDOUT_FILENO) != 0;
+  auto next = std::chrono::steady_clock::now() +
+              std::chrono::milliseconds(a.once ? 1500 : static_cast<int>(a.period_s * 1000));
+  while (!convoy::shutdown_requested()) {
+    for (const auto& msg : gs.poll(0.05)) board.update(msg);
+    if (std::chrono::steady_clock::now() < next) continue;
+    next += std::chrono::milliseconds(static_cast<int>(a.period_s * 1000));
+    const std::string table = board.render(gs.now_s());
+    if (tty && !a.once) std::printf("\033[H\033[2J");
+    std::printf("%s", table.c_str());
+    if (!a.once && !tty) std::printf("\n");
+    std::fflush(stdout);
+    if (a.once || (a.until_complete && board.route_complete())) break;
+  }
+  return 0;
+}
+
+int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
+  const auto m = mission_of(s);
+  GroundStation& gs = station.get();
+  convoy::log::LogHeader h;
+  h.set_mission(s.mission_path);
+  h.set_policy(convoy::behaviours::to_string(m.policy));
+  h.set_ideal_range_m(m.policy == convoy::behaviours::Policy::kBaseline
+                          ? m.baseline.ideal_range_m
+                          : m.convoy_pd.ideal_range_m);
+  h.set_vehicles(static_cast<int>(m.vehicles.size()));
+  h.set_seed(m.seed);
+  if (!a.out.empty())
+    std::filesystem::create_directories(std::filesystem::absolute(a.out).parent_path());
+  convoy::gs::LogWriter writer(a.out, h);
+  convoy::gs::StatusBoard board;
+  const double start_s = gs.now_s(30.0);
+  std::optional<double> complete_s;
+  while (!convoy::shutdown_requested()) {
+    const auto inbox = gs.poll(0.1);
+    const double now = gs.now_s();
+    for (const auto& msg : inbox) {
+      writer.write(msg, now);
+      board.update(msg);
+    }
+    if (a.until_complete && !complete_s && board.route_complete()) complete_s = now;
+    if (complete_s && now - *complete_s >= a.grace_s) break;
+    if (a.duration_s > 0.0 && now - start_s >= a.duration_s) break;
+  }
+  writer.close();
+  std::fprintf(stderr, "convoy_gs: logged %llu records to %s\n",
+               static_cast<unsigned long long>(writer.records()), a.out.c_str());
+  return 0;
+}
+
+int report(const ReportArgs& a) {
+  const convoy::gs::FleetLog log = convoy::gs::read_log(a.file);
+  const convoy::runner::RunResult r = convoy::gs::report_from_log(log);
+  if (a.json) {
+    std::cout
+        << nlohmann::json{{"runs", nlohmann::json::array({convoy::runner::run_to_json(r)})}}.dump()
+        << "\n";
+  } else {
+    convoy::runner::print_run_table(r);
+    if (log.truncated) std::printf("(the log's last record was cut short and is skipped)\n");
+  }
+  if (!a.out.empty()) {
+    std::filesystem::create_directories(a.out);
+    convoy::runner::write_run_csv(a.out, r);
+    if (!convoy::runner::plot_runs(a.out, "convoy_gs")) return 1;
+  }
+  return r.convoy_formed ? 0 : 3;
+}
+
+// One line per record, for reading a log by eye or with grep.
+int dump(const ReportArgs& a) {
+  const convoy::gs::FleetLog log = convoy::gs::read_log(a.file);
+  std::printf("header %s\n", log.header.ShortDebugString().c_str());
+  for (const auto& m : log.messages) {
+    std::printf("%.2f %s\n", m.received_sim_s,
+                convoy::gs::to_record(m.message, m.received_sim_s).ShortDebugString().c_str());
+  }
+  return 0;
+}
+
+int ground_command(Station& station, convoy::fleet::GroundCommandKind kind) {
+  GroundStation& gs = station.get();
+  convoy::fleet::GroundCommand c;
+  c.kind = kind;
+  c.stamp_s = gs.now_s();
+  // Give discovery a moment so the command reaches every vehicle, then wait for the acks.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  gs.publish(c);
+  gs.flush(3.0);
+  std::printf("%s sent at t = %.1f s\n",
+              kind == convoy::fleet::GroundCommandKind::kHalt ? "halt" : "resume", c.stamp_s);
+  return 0;
+}
+
+int console(Station& station, Settings& s);
+
+// Builds the command line and runs one command. `interactive`: inside the console.
+int run(int argc, const char* const* argv, Station* station_in, Settings& s, bool interactive) {
+  CLI::App app{"Ground station of the DDS convoy"};
+  app.require_subcommand(1);
+  if (!interactive) {
+    convoy::dds::add_dds_options(app, s.dds);
+    app.add_option("--mission", s.mission_path, "mission file (defaults of tasks, log header)")
+        ->capture_default_str();
+  }
+  TaskArgs ta;
+  StatusArgs sa;
+  LogArgs la;
+  ReportArgs ra;
+  auto* task = app.add_subcommand("task", "post a task to the fleet");
+  task->require_subcommand(1);
+  auto* wp = task->add_subcommand("waypoint", "the route to drive: its auction picks the leader");
+  wp->add_option("--points", ta.points, "route \"x,y:x,y:...\" (default: the mission's circuit)");
+  wp->add_option("--speed", ta.speed_mps, "leader speed, m/s")->check(CLI::Range(0.1, 2.0));
+  wp->add_option("--laps", ta.laps, "laps of the route")->check(CLI::Range(1, 100));
+  auto* cv = task->add_subcommand("convoy", "open the convoy to free vehicles behind a vehicle");
+  cv->add_option("--target", ta.target, "vehicle to follow (default: the convoy's tail)");
+  auto* st = app.add_subcommand("status", "live table of every vehicle's convoy state");
+  st->add_flag("--once", sa.once, "print one snapshot and exit");
+  st->add_flag("--until-complete", sa.until_complete, "exit when the leader's route is complete");
+  st->add_option("--period-s", sa.period_s, "refresh period, wall seconds")
+      ->check(CLI::Range(0.1, 60.0));
+  auto* lg = app.add_subcommand("log", "record every fleet topic to a protobuf log");
+  lg->add_option("--out", la.out, "log file")->required();
+  lg->add_flag("--until-complete", la.until_complete,
+               "stop a few sim seconds after the leader's route is complete");
+  lg->add_option("--duration-s", la.duration_s, "stop after this much sim time")
+      ->check(CLI::Range(1.0, 1e6));
+  auto* rp = app.add_subcommand("report", "metrics of a fleet log (convoy_bench's table/JSON)");
+  rp->add_option("file", ra.file, "fleet log")->required();
+  rp->add_flag("--json", ra.json, "one JSON object, as convoy_bench --json");
+  rp->add_option("--out", ra.out, "directory for CSV time series and plots");
+  auto* dp = app.add_subcommand("dump", "print a fleet log, one record per line");
+  dp->add_option("file", ra.file, "fleet log")->required();
+  auto* halt = app.add_subcommand("halt", "all-stop every vehicle");
+  auto* resume = app.add_subcommand("resume", "let every vehicle go on");
+  CLI::App* con = nullptr;
+  if (!interactive) con = app.add_subcommand("console", "interactive prompt for these commands");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "convoy_gs: %s\n", e.what());
+    return 2;
+  }
+  std::unique_ptr<Station> own;
+  if (station_in == nullptr) own = std::make_unique<Station>(s);
+  Station& station = station_in != nullptr ? *station_in : *own;
+  if (*wp) return task_waypoint(station, s, ta);
+  if (*cv) return task_convoy(station, s, ta);
+  if (*st) return status(station, sa);
+  if (*lg) return log_fleet(station, s, la);
+  if (*rp) return report(ra);
+  if (*dp) return dump(ra);
+  if (*halt) return ground_command(station, convoy::fleet::GroundCommandKind::kHalt);
+  if (*resume) return ground_command(station, convoy::fleet::GroundCommandKind::kResume);
+  if (con != nullptr && *con) return console(station, s);
+  return 2;
+}
+
+// Splits a console line into words; "..." and '...' keep spaces.
+std::vector<std::string> split_words(const std::string& line) {
+  std::vector<std::string> words;
+  std::string cur;
+  char quote = 0;
+  bool any = false;
+  for (char c : line) {
+    if (quote != 0) {
+      if (c == quote) {
+        quote = 0;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+      any = true;
+    } else if (c == ' ' || c == '\t') {
+      if (any || !cur.empty()) words.push_back(cur);
+      cur.clear();
+      any = false;
+    } else {
+      cur += c;
+    }
+  }
+  if (any || !cur.empty()) words.push_back(cur);
+  return words;
+}
+
+int console(Station& station, Settings& s) {
+  std::printf(
+      "convoy_gs console (fleet domain %d). Commands: task waypoint|convoy, status, log, report,\n"
+      "halt, resume; 'help', 'history', 'quit'. Ctrl-C interrupts a running command.\n",
+      s.dds.fleet_domain());
+  using_history();
+  while (true) {
+    char* raw = readline("gs> ");
+    if (raw == nullptr) break;  // end of input
+    const std::string line(raw);
+    std::free(raw);
+    const auto words = split_words(line);
+    if (words.empty()) continue;
+    add_history(line.c_str());
+    if (words[0] == "quit" || words[0] == "exit") break;
+    if (words[0] == "history") {
+      for (int i = 1; i <= history_length; ++i) {
+        if (HIST_ENTRY* e = history_get(history_base + i - 1)) std::printf("%4d  %s\n", i, e->line);
+      }
+      continue;
+    }
+    std::vector<std::string> args{"convoy_gs"};
+    if (words[0] == "help") {
+      args.push_back("--help");
+    } else {
+      args.insert(args.end(), words.begin(), words.end());
+    }
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    try {
+      run(static_cast<int>(argv.size()), argv.data(), &station, s, true);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "convoy_gs: %s\n", e.what());
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  convoy::install_shutdown_handlers();
+  Settings s;
+  try {
+    return run(argc, argv, nullptr, s, false);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "convoy_gs: %s\n", e.what());
+    return 1;
+  }
+}

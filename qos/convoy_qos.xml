@@ -1,0 +1,511 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  QoS of every convoy topic, one writer and one reader profile per topic role. The executables
+  hard-code no QoS: they load this file (or the one given with -qos FILE, or the file named by
+  FASTDDS_DEFAULT_PROFILES_FILE / FASTRTPS_DEFAULT_PROFILES_FILE) and create each entity from
+  its profile. Profile names: "<role>_writer" / "<role>_reader"; a profile set such as
+  "lossy_radio" overrides a role as "lossy_radio.<role>_writer" (roles it leaves out keep the
+  plain profile). tests/dds/test_qos_profiles.cpp loads every profile and checks its values.
+
+  Wall-clock durations (deadlines, leases, heartbeats) are sized for time warps 1 to 40: the
+  fastest stream (navigation, 10 Hz sim) then comes every 2.5 to 100 ms of wall time.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <!-- Keyed topics state their resource limits: Fast DDS's default of 10 instances per
+         reader silently dropped the bids of the third auction (every (task, bidder) pair is an
+         instance). Limits below allow 200 vehicles and thousands of auctions. -->
+
+    <!-- ==== participants ==== -->
+
+    <!-- Transports. convoy_local: UDPv4 on the loopback interface only (nothing leaves the
+         machine; loopback has no multicast, so discovery goes to unicast initial peers, and
+         maxInitialPeersRange covers up to 64 participants per domain). convoy_shm: shared
+         memory between local processes, for the user data. convoy_udp: UDPv4 on every
+         interface with datagrams under a common MTU, for containers and hosts (shared memory
+         does not cross network namespaces) and for packet-level network degradation. -->
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>convoy_local</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+        <maxInitialPeersRange>64</maxInitialPeersRange>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>convoy_shm</transport_id>
+        <type>SHM</type>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>convoy_udp</transport_id>
+        <type>UDPv4</type>
+        <maxMessageSize>1400</maxMessageSize>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <!-- Everything on one machine (the demo, the tests): shared memory and loopback UDP. A
+         participant announces itself every second and is declared gone after 4 s of silence
+         (the default 20 s would leave a dead vehicle in the convoy for 200 sim seconds at
+         warp 10). -->
+    <participant profile_name="convoy_participant" is_default_profile="true">
+      <rtps>
+        <userTransports>
+          <transport_id>convoy_shm</transport_id>
+          <transport_id>convoy_local</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>4</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Between containers or hosts: UDPv4 only, discovery by multicast. -->
+    <participant profile_name="convoy_participant_udp">
+      <rtps>
+        <userTransports>
+          <transport_id>convoy_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>4</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Discovery through a Fast DDS discovery server (fast-discovery-server -i 0 -l ADDRESS
+         -p 11811) instead of multicast: for networks without multicast, and for N = 20+
+         vehicles where simple discovery floods every participant with every other. The
+         server's address can be changed here, or the whole profile replaced with
+         -qos FILE. -->
+    <participant profile_name="convoy_participant_discovery_client">
+      <rtps>
+        <userTransports>
+          <transport_id>convoy_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator>
+                    <udpv4>
+                      <address>127.0.0.1</address>
+                      <port>11811</port>
+                    </udpv4>
+                  </locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+            <leaseDuration><sec>4</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- ==== fleet network ==== -->
+
+    <!-- Trajectory points must not be lost: a missing point is a hole in the trail the
+         follower steers along. Reliable, KEEP_ALL (a writer whose history fills up blocks for
+         max_blocking_time and then write() fails; the agent keeps the point and retries), a
+         50 ms heartbeat so a lost point is repaired within a few control ticks, and
+         transient-local so a follower that matches late still gets the trail. -->
+    <data_writer profile_name="trajectory_point_writer">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>5000</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>5000</max_samples_per_instance>
+          <allocated_samples>200</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>0</sec><nanosec>20000000</nanosec></max_blocking_time>
+        </reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_reader profile_name="trajectory_point_reader">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>250000</max_samples>
+          <max_instances>50</max_instances>
+          <max_samples_per_instance>5000</max_samples_per_instance>
+          <allocated_samples>200</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- Neighbour errors feed the coupling terms of Eq. 3/4: only the newest matters, and an
+         old one is worse than none. Best effort, the last sample per vehicle, and a 1 s
+         lifespan so that a silent neighbour's error expires on its own. -->
+    <data_writer profile_name="neighbour_error_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <lifespan><duration><sec>1</sec></duration></lifespan>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="neighbour_error_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <lifespan><duration><sec>1</sec></duration></lifespan>
+      </qos>
+    </data_reader>
+
+    <!-- Node reports (position, speed, mode) are the contacts for collision avoidance and the
+         heartbeat of each vehicle: best effort (the next one comes soon), a 2 s deadline
+         (reports come every 0.5 sim s), and a 2 s liveliness lease: a vehicle whose
+         participant dies is noticed, and its follower re-targets the vehicle ahead. -->
+    <data_writer profile_name="node_report_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>2</sec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>2</sec></lease_duration>
+          <announcement_period><sec>0</sec><nanosec>500000000</nanosec></announcement_period>
+        </liveliness>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="node_report_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>2</sec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>2</sec></lease_duration>
+        </liveliness>
+      </qos>
+    </data_reader>
+
+    <!-- Tasks (waypoint and convoy auctions) must arrive, also at a vehicle that starts after
+         they were posted: reliable, transient-local, the last sample of each task. -->
+    <data_writer profile_name="task_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>2000</max_samples>
+          <max_instances>2000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_reader profile_name="task_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>2000</max_samples>
+          <max_instances>2000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- Bids: every vehicle must compute the same winner from the same bids, so bids are
+         reliable; they only matter inside the bid window, so volatile. -->
+    <data_writer profile_name="bid_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>10000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_reader profile_name="bid_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>10000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- Convoy status for the ground station's table and log: best effort, the newest per
+         vehicle (a status replaces the previous one). -->
+    <data_writer profile_name="convoy_status_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="convoy_status_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- Ground commands (halt, resume, return) must arrive: reliable, a short history.
+         Volatile: a vehicle that starts later must not act on an old halt. -->
+    <data_writer profile_name="ground_command_writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_reader profile_name="ground_command_reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- ==== vehicle bus (agent <-> its own hull) ==== -->
+
+    <!-- Navigation and thruster commands are a control loop: only the newest sample is worth
+         anything and a late one must not queue up behind it. Best effort, keep-last 1 per
+         vehicle, a 1 s deadline (a sample every 2.5 to 100 ms of wall time). The sim server
+         itself zeroes the thrust of a hull whose commands are older than 1 sim second. -->
+    <data_writer profile_name="navigation_writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>1</sec></period></deadline>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="navigation_reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>1</sec></period></deadline>
+      </qos>
+    </data_reader>
+    <data_writer profile_name="thruster_command_writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>1</sec></period></deadline>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="thruster_command_reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>1</sec></period></deadline>
+      </qos>
+    </data_reader>
+
+    <!-- The sim clock: every process runs on it; only the newest tick matters. -->
+    <data_writer profile_name="sim_clock_writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="sim_clock_reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- ==== the lossy_radio set: fleet roles over a radio that drops packets ==== -->
+
+    <!-- Points over a lossy link: a 20 ms heartbeat and fast NACK responses repair gaps
+         sooner; the deep history then rides out bursts of loss. -->
+    <data_writer profile_name="lossy_radio.trajectory_point_writer">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>5000</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>5000</max_samples_per_instance>
+          <allocated_samples>200</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>0</sec><nanosec>20000000</nanosec></max_blocking_time>
+        </reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
+    </data_writer>
+    <!-- Node reports over a lossy link: several in a row can drop, so the deadline and the
+         liveliness lease are longer, and a vehicle is not declared dead for a burst. -->
+    <data_writer profile_name="lossy_radio.node_report_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>4</sec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>4</sec></lease_duration>
+          <announcement_period><sec>0</sec><nanosec>500000000</nanosec></announcement_period>
+        </liveliness>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="lossy_radio.node_report_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>4</sec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>4</sec></lease_duration>
+        </liveliness>
+      </qos>
+    </data_reader>
+    <!-- Neighbour errors over a lossy link: a longer lifespan, so that coupling does not
+         switch off for every dropped sample. -->
+    <data_writer profile_name="lossy_radio.neighbour_error_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <lifespan><duration><sec>3</sec></duration></lifespan>
+      </qos>
+    </data_writer>
+  </profiles>
+</dds>

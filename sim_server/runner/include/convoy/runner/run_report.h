@@ -1,0 +1,32 @@
+#pragma once
+// How a convoy run is reported, the same way by every tool that measures one (convoy_bench on
+// the in-memory bus, convoy_gs report on a DDS fleet log): Table I of the paper as text, one
+// JSON object per run, CSV time series and the Fig. 7/8 plots.
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "convoy/runner/convoy_run.h"
+
+namespace convoy::runner {
+
+/// "ConvoyPD w/ PSC" and so on, as the paper names the policies.
+const char* policy_title(behaviours::Policy policy);
+
+/// One run as the JSON object of convoy_bench --json's "runs" array. Non-finite indices are
+/// null (JSON numbers must be finite).
+nlohmann::json run_to_json(const RunResult& run);
+
+/// Table I for one run, on stdout.
+void print_run_table(const RunResult& run);
+
+/// tracks_<policy>.csv and range_error_<policy>.csv in dir (which must exist).
+void write_run_csv(const std::filesystem::path& dir, const RunResult& run);
+
+/// Draws the Fig. 7/8 PNGs from the CSV files in dir with scripts/plot_convoy.py. Returns false
+/// (after a one-line message on stderr naming `tool`) when plotting fails.
+bool plot_runs(const std::filesystem::path& dir, const std::string& tool);
+
+}  // namespace convoy::runner

@@ -1,0 +1,150 @@
+// sim_server: every hull of a mission on one clock, over DDS. Steps the Heron physics in real
+// time scaled by --warp, publishes each hull's navigation on the vehicle bus every control
+// period and the sim clock on both networks, and applies each hull's newest thruster command.
+// A hull whose commands are older than --stale-command-s (sim) gets zero thrust.
+//
+// Timing: navigation for sim time t goes out, then the server sleeps until the wall time of
+// t + one control period and steps the physics over that period with the commands that came
+// back, so an agent that answers within a period drives its hull exactly as in convoy_bench.
+
+#include <sys/resource.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "convoy/common/shutdown.h"
+#include "convoy/dds/participant.h"
+#include "convoy/dds/topics.h"
+#include "convoy/dds/vehicle_bus.h"
+#include "convoy/hull/hull_fleet.h"
+#include "convoy/mission/mission_loader.h"
+
+namespace {
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Sim server: the Heron hulls of a mission on one clock, over DDS"};
+  std::string mission_path = "missions/stress_circuit.pbtxt";
+  double warp = 10.0;
+  double duration_s = -1.0;
+  double stale_s = 1.0;
+  bool quiet = false;
+  convoy::dds::DdsOptions dds;
+  app.add_option("--mission", mission_path, "mission file (protobuf text format)")
+      ->capture_default_str();
+  app.add_option("--warp", warp, "sim seconds per wall second")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 1000.0));
+  app.add_option("--duration-s", duration_s, "stop after this much sim time (default: mission's)")
+      ->check(CLI::Range(1.0, 1e6));
+  app.add_option("--stale-command-s", stale_s, "zero thrust for commands older than this (sim s)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 60.0));
+  app.add_flag("--quiet", quiet, "no progress lines");
+  convoy::dds::add_dds_options(app, dds);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "sim_server: %s\n", e.what());
+    return 2;
+  }
+
+  try {
+    convoy::install_shutdown_handlers();
+    const convoy::mission::MissionConfig m = convoy::mission::load_mission(mission_path);
+    if (duration_s < 0.0) duration_s = m.duration_s;
+    const auto qos = convoy::dds::QosLibrary::load(
+        dds, {convoy::dds::kRoleNavigation, convoy::dds::kRoleThrusterCommand,
+              convoy::dds::kRoleSimClock});
+    convoy::dds::Participant bus(qos, dds.bus_domain(), "sim_server");
+    convoy::dds::Participant fleet(qos, dds.fleet_domain(), "sim_server_clock");
+    std::vector<std::string> names;
+    for (const auto& v : m.vehicles) names.push_back(v.name);
+    convoy::dds::SimBusLink link(bus, names);
+    convoy::dds::ClockWriter bus_clock(bus);
+    convoy::dds::ClockWriter fleet_clock(fleet);
+
+    convoy::hull::EnvironmentParams env = m.environment;
+    env.seed = m.seed;
+    convoy::hull::HullFleet hulls(convoy::hull::HeronParams{}, env,
+                                  convoy::hull::IntegratorParams{});
+    for (const auto& v : m.vehicles) hulls.add_hull(v.x_m, v.y_m, v.heading_deg);
+    const double dt = hulls.dt_s();
+    const long steps_per_control =
+        std::max(1L, static_cast<long>(std::lround(m.control_period_s / dt)));
+    std::vector<double> last_command_s(names.size(), -1e9);
+    std::vector<double> last_stamp_s(names.size(), -1e9);
+
+    auto publish = [&](std::uint64_t control_step) {
+      const double t = hulls.time_s();
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        const convoy::hull::HullState& s = hulls.state(i);
+        const convoy::hull::HullKinematics k = hulls.kinematics(i);
+        link.publish_nav(
+            i, {s.x_m, s.y_m, k.heading_deg, k.speed_over_ground_mps, k.yaw_rate_degps, t},
+            k.course_over_ground_deg);
+      }
+      bus_clock.publish(t, warp, control_step);
+      fleet_clock.publish(t, warp, control_step);
+    };
+
+    if (!quiet) {
+      std::fprintf(stderr,
+                   "sim_server: %zu hulls, warp %.1f, control period %.3f s, domains %d/%d\n",
+                   names.size(), warp, m.control_period_s, dds.fleet_domain(), dds.bus_domain());
+    }
+    const auto wall_start = std::chrono::steady_clock::now();
+    const double cpu_start = cpu_seconds();
+    std::uint64_t control_step = 0;
+    publish(control_step);
+    double next_report_s = 60.0;
+    while (!convoy::shutdown_requested() && hulls.time_s() < duration_s) {
+      const double next_s = hulls.time_s() + static_cast<double>(steps_per_control) * dt;
+      std::this_thread::sleep_until(wall_start +
+                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(next_s / warp)));
+      const double now_s = hulls.time_s();
+      for (const convoy::dds::HullCommand& c : link.take_commands()) {
+        if (c.stamp_s < last_stamp_s[c.index]) continue;  // out of order
+        last_stamp_s[c.index] = c.stamp_s;
+        last_command_s[c.index] = now_s;
+        hulls.set_command(c.index, {c.left_pct, c.right_pct});
+      }
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        if (now_s - last_command_s[i] > stale_s) hulls.set_command(i, {0.0, 0.0});
+      }
+      for (long s = 0; s < steps_per_control; ++s) hulls.step();
+      publish(++control_step);
+      if (!quiet && hulls.time_s() >= next_report_s) {
+        next_report_s += 60.0;
+        std::fprintf(stderr, "sim_server: t = %.0f s\n", hulls.time_s());
+      }
+    }
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    std::fprintf(stderr,
+                 "sim_server: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f rejected_commands=%llu\n",
+                 hulls.time_s(), wall_s, cpu_seconds() - cpu_start,
+                 static_cast<unsigned long long>(link.rejected()));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sim_server: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

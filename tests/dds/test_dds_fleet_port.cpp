@@ -1,0 +1,157 @@
+// The fleet port on DDS between two participants of one process (loopback profile, a domain
+// of its own): every kind of fleet message arrives converted back intact, own samples are not
+// delivered back, and a participant that goes away is reported lost.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "convoy/dds/dds_fleet_port.h"
+#include "convoy/dds/topics.h"
+
+namespace convoy::dds {
+namespace {
+
+// ctest runs each test in its own process, in parallel: each gets its own domain.
+constexpr int kDomainEveryKind = 151;
+constexpr int kDomainBids = 152;
+constexpr int kDomainLost = 153;
+
+QosLibrary test_qos() {
+  return QosLibrary::load(DdsOptions{}, all_roles());
+}
+
+std::vector<fleet::FleetMessage> collect(DdsFleetPort& port, std::size_t want, double timeout_s) {
+  std::vector<fleet::FleetMessage> all;
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::milliseconds(static_cast<int>(timeout_s * 1000));
+  while (all.size() < want && std::chrono::steady_clock::now() < until) {
+    port.wait_for_data(0.05);
+    for (auto& m : port.take_inbox()) all.push_back(std::move(m));
+  }
+  return all;
+}
+
+void wait_matched(DdsFleetPort& port) {
+  for (int i = 0; i < 200 && port.matched_point_readers() < 2; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+TEST(DdsFleetPort, EveryKindArrivesIntactAndOwnSamplesStayHome) {
+  const QosLibrary qos = test_qos();
+  Participant pa(qos, kDomainEveryKind, "test_abe");
+  Participant pb(qos, kDomainEveryKind, "test_ben");
+  DdsFleetPort a(pa, "abe");
+  DdsFleetPort b(pb, "ben");
+  wait_matched(a);
+  wait_matched(b);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+
+  fleet::Task task;
+  task.task_id = 7;
+  task.kind = fleet::TaskKind::kConvoy;
+  task.issuer = "abe";
+  task.posted_s = 12.5;
+  task.points = {{1, 2}, {3, 4}};
+  task.laps = 2;
+  task.speed_mps = 1.2;
+  task.target = "abe";
+  task.target_x_m = 5;
+  task.target_y_m = 6;
+  task.chain = {"cal", "abe"};
+  a.publish(task);
+  a.publish(fleet::Bid{7, "abe", 12.25, 12.6});
+  a.publish(fleet::TrajectoryPoint{"abe", "ben", 1, 42, 10.5, -3.25, 11.0, 1.2, 90.0, 1.5});
+  a.publish(fleet::NeighbourError{"abe", 2, 0.75, -0.1, 13.0});
+  a.publish(fleet::NodeReport{"abe", 1.0, 2.0, 45.0, 1.1, 13.5, "follower"});
+  fleet::ConvoyStatus st;
+  st.vehicle = "abe";
+  st.role = "follower";
+  st.target = "cal";
+  st.rank = 2;
+  st.in_range = true;
+  st.stamp_s = 14.0;
+  a.publish(st);
+  a.publish(fleet::GroundCommand{fleet::GroundCommandKind::kHalt, 15.0});
+
+  const auto got = collect(b, 7, 5.0);
+  ASSERT_EQ(got.size(), 7u);
+  int seen = 0;
+  for (const auto& m : got) {
+    if (const auto* t = std::get_if<fleet::Task>(&m)) {
+      EXPECT_EQ(t->task_id, 7u);
+      EXPECT_EQ(t->kind, fleet::TaskKind::kConvoy);
+      EXPECT_EQ(t->points.size(), 2u);
+      EXPECT_DOUBLE_EQ(t->points[1].y_m, 4.0);
+      EXPECT_EQ(t->chain, (std::vector<std::string>{"cal", "abe"}));
+      ++seen;
+    } else if (const auto* bid = std::get_if<fleet::Bid>(&m)) {
+      EXPECT_EQ(bid->bidder, "abe");
+      EXPECT_DOUBLE_EQ(bid->cost_m, 12.25);
+      ++seen;
+    } else if (const auto* p = std::get_if<fleet::TrajectoryPoint>(&m)) {
+      EXPECT_EQ(p->seq, 42u);
+      EXPECT_EQ(p->recipient, "ben");
+      EXPECT_DOUBLE_EQ(p->turn_rate_degps, 1.5);
+      ++seen;
+    } else if (const auto* e = std::get_if<fleet::NeighbourError>(&m)) {
+      EXPECT_EQ(e->rank, 2);
+      EXPECT_DOUBLE_EQ(e->range_error_m, 0.75);
+      ++seen;
+    } else if (const auto* n = std::get_if<fleet::NodeReport>(&m)) {
+      EXPECT_EQ(n->mode, "follower");
+      ++seen;
+    } else if (const auto* s = std::get_if<fleet::ConvoyStatus>(&m)) {
+      EXPECT_TRUE(s->in_range);
+      EXPECT_EQ(s->target, "cal");
+      ++seen;
+    } else if (const auto* g = std::get_if<fleet::GroundCommand>(&m)) {
+      EXPECT_EQ(g->kind, fleet::GroundCommandKind::kHalt);
+      ++seen;
+    }
+  }
+  EXPECT_EQ(seen, 7);
+  // Nothing comes back to the sender.
+  EXPECT_TRUE(collect(a, 1, 0.3).empty());
+}
+
+TEST(DdsFleetPort, BidsFromSeveralBiddersAllArrive) {
+  const QosLibrary qos = test_qos();
+  Participant pa(qos, kDomainBids, "test_abe");
+  Participant pb(qos, kDomainBids, "test_ben");
+  Participant pc(qos, kDomainBids, "test_cal");
+  DdsFleetPort a(pa, "abe");
+  DdsFleetPort b(pb, "ben");
+  DdsFleetPort c(pc, "cal");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  a.publish(fleet::Bid{3, "abe", 10.0, 1.0});
+  b.publish(fleet::Bid{3, "ben", 11.0, 1.0});
+  const auto got = collect(c, 2, 3.0);
+  ASSERT_EQ(got.size(), 2u);
+}
+
+TEST(DdsFleetPort, AVehicleThatLeavesIsReportedLost) {
+  const QosLibrary qos = test_qos();
+  Participant pb(qos, kDomainLost, "test_ben");
+  DdsFleetPort b(pb, "ben");
+  {
+    Participant pa(qos, kDomainLost, "test_abe");
+    DdsFleetPort a(pa, "abe");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    a.publish(fleet::NodeReport{"abe", 1.0, 2.0, 45.0, 1.1, 13.5, "follower"});
+    ASSERT_EQ(collect(b, 1, 3.0).size(), 1u);
+  }
+  std::vector<std::string> lost;
+  for (int i = 0; i < 100 && lost.empty(); ++i) {
+    b.wait_for_data(0.05);
+    b.take_inbox();
+    lost = b.take_lost_peers();
+  }
+  ASSERT_EQ(lost.size(), 1u);
+  EXPECT_EQ(lost[0], "abe");
+}
+
+}  // namespace
+}  // namespace convoy::dds
