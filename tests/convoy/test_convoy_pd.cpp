@@ -107,6 +107,33 @@ TEST(ConvoyPdFollower, SpeedFollowsEq2AndPoppedPointsAreForwarded) {
   EXPECT_NEAR(f.desired_course_deg, 0.0, 1e-9);
 }
 
+TEST(ConvoyPdFollower, LookaheadBeyondTheQueueSteersOnTheExtendedTrail) {
+  ConvoyPdParams p;
+  p.course_lookahead_m = 10.0;
+  p.course_extension_chord_m = 2.0;
+  BhvConvoyPd bhv("convoy", "me", p);
+  bhv.make_follower("lead", 1);
+  // Trail along x = 3 from y = 3 to y = 6 (the target just beyond); the follower at the
+  // origin, 3 m off it, sees no point 10 m away.
+  for (std::uint64_t i = 0; i <= 3; ++i)
+    bhv.receive_point(point(i, 3.0, 3.0 + static_cast<double>(i)));
+  Scene s;
+  s.contacts = {{"lead", 3.0, 7.0, 0.0, 1.2, 0.0}};
+  ASSERT_TRUE(s.at(bhv, 0.0, 0.0, 0.0, 0.0, 1.2).has_objective);
+  // Aim on the extension x = 3 at 10 m range: (3, sqrt(91)).
+  EXPECT_NEAR(bhv.follow_state().desired_course_deg,
+              std::atan2(3.0, std::sqrt(91.0)) * 180.0 / 3.14159265358979323846, 1e-9);
+
+  p.course_extension_chord_m = 0.0;  // off: steer at the newest point, (3, 6)
+  BhvConvoyPd plain("convoy", "me", p);
+  plain.make_follower("lead", 1);
+  for (std::uint64_t i = 0; i <= 3; ++i)
+    plain.receive_point(point(i, 3.0, 3.0 + static_cast<double>(i)));
+  ASSERT_TRUE(s.at(plain, 0.0, 0.0, 0.0, 0.0, 1.2).has_objective);
+  EXPECT_NEAR(plain.follow_state().desired_course_deg,
+              std::atan2(3.0, 6.0) * 180.0 / 3.14159265358979323846, 1e-9);
+}
+
 TEST(ConvoyPdFollower, EmptyQueueHoldsNearTheTargetAndClosesFromAfar) {
   ConvoyPdParams p;  // hold within 14 m, else half the nominal speed
   BhvConvoyPd bhv("convoy", "me", p);

@@ -44,6 +44,23 @@ TEST(Frontseat, AngleWrapAtPlusMinus180) {
   EXPECT_DOUBLE_EQ(fs2.update(0.0).rudder_deg, 100.0);
 }
 
+TEST(Frontseat, DerivativeOnMeasurementHasNoSetpointKick) {
+  FrontseatParams p = factor_mode();
+  p.heading_derivative_on_measurement = true;
+  p.heading_pid.ki = 0.0;
+  Frontseat fs(p);
+  fs.set_nav(10.0, 1.0, 0.0);
+  fs.set_helm(10.0, 1.0, 0.0);
+  EXPECT_DOUBLE_EQ(fs.update(0.0).rudder_deg, 0.0);
+  fs.set_nav(10.0, 1.0, 0.1);
+  fs.set_helm(11.0, 1.0, 0.1);  // a 1 deg setpoint step: kp x 1 only
+  EXPECT_DOUBLE_EQ(fs.update(0.1).rudder_deg, 0.9);
+  fs.set_nav(359.0, 1.0, 0.2);  // the heading swings 11 deg to port, across 0/360
+  fs.set_helm(11.0, 1.0, 0.2);
+  // kp x 12 + kd x mean(0, +110 deg/s) = 10.8 + 0.6 x 55.
+  EXPECT_NEAR(fs.update(0.2).rudder_deg, 0.9 * 12.0 + 0.6 * 55.0, 1e-9);
+}
+
 TEST(Frontseat, MixIsRudderOverFullMixRudder) {
   Frontseat fs(factor_mode());
   fs.set_nav(0.0, 1.0, 0.0);

@@ -26,6 +26,15 @@ TEST(ScalarPid, IntegralAccumulatesKiWeightedAndClamps) {
   EXPECT_DOUBLE_EQ(pid.integral(), -0.3);  // and at -limit
 }
 
+TEST(ScalarPid, DerivativeOnASeparateSignalIgnoresErrorSteps) {
+  ScalarPid pid({.kp = 1.0, .ki = 0.0, .kd = 2.0});
+  EXPECT_DOUBLE_EQ(pid.run(0.0, 0.0, 5.0), 0.0);
+  // The error steps by 1 but the derivative signal holds: proportional term only.
+  EXPECT_DOUBLE_EQ(pid.run(1.0, 0.1, 5.0), 1.0);
+  // The signal moves by -0.2 in 0.1 s: rates -2 and 0 averaged, times kd = 2.
+  EXPECT_NEAR(pid.run(1.0, 0.2, 4.8), 1.0 + 2.0 * (-2.0 + 0.0) / 2.0, 1e-12);
+}
+
 TEST(ScalarPid, ZeroKiKeepsNoIntegral) {
   ScalarPid pid({.kp = 1.0, .ki = 0.0, .kd = 0.0, .integral_limit = 5.0});
   for (int i = 0; i < 10; ++i) pid.run(1.0, 0.1 * i);

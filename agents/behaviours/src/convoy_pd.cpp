@@ -12,6 +12,40 @@ namespace {
 // can still be given (10 km at 1 m spacing).
 constexpr std::size_t kMaxHeldPoints = 10000;
 
+// The point lookahead_m from (x, y) on the ray from the newest queued point along the chord
+// over the trail's last chord_m; false when the queue holds fewer than two points or the
+// newest point is already lookahead_m away.
+bool extended_aim(const PointQueue& queue, double x_m, double y_m, double lookahead_m,
+                  double chord_m, double& aim_x_m, double& aim_y_m) {
+  const auto& pts = queue.points();
+  if (pts.size() < 2) return false;
+  const fleet::TrajectoryPoint& last = pts.back();
+  std::size_t from = pts.size() - 1;
+  double along_m = 0.0;
+  while (from > 0 && along_m < chord_m) {
+    along_m += std::hypot(pts[from].x_m - pts[from - 1].x_m, pts[from].y_m - pts[from - 1].y_m);
+    --from;
+  }
+  const double cx = last.x_m - pts[from].x_m;
+  const double cy = last.y_m - pts[from].y_m;
+  const double chord_len_m = std::hypot(cx, cy);
+  if (!(chord_len_m > 1e-6)) return false;
+  const double ux = cx / chord_len_m;
+  const double uy = cy / chord_len_m;
+  // |w + d u| = lookahead with w = last - own: the positive root, which exists while
+  // |w| < lookahead.
+  const double wx = last.x_m - x_m;
+  const double wy = last.y_m - y_m;
+  const double wu = wx * ux + wy * uy;
+  const double disc = wu * wu - (wx * wx + wy * wy) + lookahead_m * lookahead_m;
+  if (disc < 0.0) return false;
+  const double d = -wu + std::sqrt(disc);
+  if (!(d > 0.0)) return false;
+  aim_x_m = last.x_m + d * ux;
+  aim_y_m = last.y_m + d * uy;
+  return true;
+}
+
 }  // namespace
 
 helm::BehaviourOutput follow_objective(const ConvoyFollowState& state, double course_base_width_deg,
@@ -196,11 +230,21 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
       follow_.desired_speed_mps = 0.0;
     }
     const fleet::TrajectoryPoint* aim = &next;
+    bool reached = false;
     for (const fleet::TrajectoryPoint& p : queue_.points()) {
       aim = &p;
-      if (std::hypot(p.x_m - nav.x_m, p.y_m - nav.y_m) >= params_.course_lookahead_m) break;
+      if (std::hypot(p.x_m - nav.x_m, p.y_m - nav.y_m) >= params_.course_lookahead_m) {
+        reached = true;
+        break;
+      }
     }
-    follow_.desired_course_deg = bearing_deg(aim->x_m - nav.x_m, aim->y_m - nav.y_m);
+    double aim_x_m = aim->x_m;
+    double aim_y_m = aim->y_m;
+    if (!reached && params_.course_extension_chord_m > 0.0) {
+      extended_aim(queue_, nav.x_m, nav.y_m, params_.course_lookahead_m,
+                   params_.course_extension_chord_m, aim_x_m, aim_y_m);
+    }
+    follow_.desired_course_deg = bearing_deg(aim_x_m - nav.x_m, aim_y_m - nav.y_m);
   }
   return follow_objective(follow_, params_.course_base_width_deg, params_.priority, grid);
 }

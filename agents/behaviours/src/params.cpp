@@ -89,6 +89,7 @@ void ConvoyPdParams::validate(const std::string& p) const {
   }
   require_in_range(p + ".course_base_width_deg", course_base_width_deg, 1.0, 180.0);
   require_in_range(p + ".course_lookahead_m", course_lookahead_m, 0.0, 50.0);
+  require_in_range(p + ".course_extension_chord_m", course_extension_chord_m, 0.0, 50.0);
   require_positive(p + ".priority", priority);
 }
 

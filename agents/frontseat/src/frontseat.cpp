@@ -42,6 +42,8 @@ void Frontseat::set_helm(double desired_heading_deg, double desired_speed_mps, d
 
 void Frontseat::set_nav(double heading_deg, double speed_mps, double stamp_s) {
   if (!std::isfinite(heading_deg) || !std::isfinite(speed_mps) || !std::isfinite(stamp_s)) return;
+  heading_unwrapped_deg_ =
+      have_nav_ ? heading_unwrapped_deg_ + wrap_deg_180(heading_deg - heading_deg_) : heading_deg;
   have_nav_ = true;
   heading_deg_ = heading_deg;
   speed_mps_ = speed_mps;
@@ -77,8 +79,10 @@ FrontseatOutput Frontseat::update(double now_s) {
   out.thrust_pct = thrust_pct_;
   if (thrust_pct_ > 0.0) {
     const double error = wrap_deg_180(desired_heading_deg_ - heading_deg_);
-    out.rudder_deg =
-        std::clamp(heading_pid_.run(error, now_s), -params_.max_rudder_deg, params_.max_rudder_deg);
+    const double pid = params_.heading_derivative_on_measurement
+                           ? heading_pid_.run(error, now_s, -heading_unwrapped_deg_)
+                           : heading_pid_.run(error, now_s);
+    out.rudder_deg = std::clamp(pid, -params_.max_rudder_deg, params_.max_rudder_deg);
     out.mix = std::clamp(out.rudder_deg / params_.full_mix_rudder_deg, -1.0, 1.0);
   }
   out.thrusters = mix_thrust(out.thrust_pct, out.mix);

@@ -38,6 +38,10 @@ double ScalarPid::derivative() const {
 }
 
 double ScalarPid::run(double error, double time_s) {
+  return run(error, time_s, error);
+}
+
+double ScalarPid::run(double error, double time_s, double derivative_signal) {
   if (started_) {
     const double dt = time_s - last_time_s_;
     if (!(dt > 0.0)) return last_output_;
@@ -45,7 +49,7 @@ double ScalarPid::run(double error, double time_s) {
   }
   if (started_) {
     const double dt = time_s - last_time_s_;
-    history_[history_next_] = (error - last_error_) / dt;
+    history_[history_next_] = (derivative_signal - last_derivative_signal_) / dt;
     history_next_ = (history_next_ + 1) % kDerivativeHistory;
     history_size_ = std::min(history_size_ + 1, kDerivativeHistory);
     if (gains_.ki > 0.0) {
@@ -56,7 +60,7 @@ double ScalarPid::run(double error, double time_s) {
     }
   }
   started_ = true;
-  last_error_ = error;
+  last_derivative_signal_ = derivative_signal;
   last_time_s_ = time_s;
   const double out = gains_.kp * error + gains_.kd * derivative() + integral_;
   last_output_ = std::clamp(out, -gains_.output_limit, gains_.output_limit);

@@ -109,6 +109,7 @@ constexpr KeyRename kKeyRenames[] = {
     {"convoy_pd.empty_queue_speed_fraction", "empty_queue_speed_fraction"},
     {"convoy_pd.course_base_width_deg", "convoy_course_base_width_deg"},
     {"convoy_pd.course_lookahead_m", "course_lookahead_m"},
+    {"convoy_pd.course_extension_chord_m", "course_extension_chord_m"},
     {"convoy_pd.empty_queue_hold_range_m", "empty_queue_hold_range_m"},
     {"convoy_pd.coupling_error_limit_m", "gains.coupling_error_limit_m"},
     {"frontseat.heading_pid.kp", "frontseat.heading_kp"},
@@ -190,6 +191,9 @@ void read_convoy_pd(const pb::Mission& in, behaviours::ConvoyPdParams& out) {
   }
   if (in.has_convoy_priority()) out.priority = in.convoy_priority();
   if (in.has_course_lookahead_m()) out.course_lookahead_m = in.course_lookahead_m();
+  if (in.has_course_extension_chord_m()) {
+    out.course_extension_chord_m = in.course_extension_chord_m();
+  }
   if (in.has_empty_queue_hold_range_m()) {
     out.empty_queue_hold_range_m = in.empty_queue_hold_range_m();
   }
@@ -278,6 +282,9 @@ void read_frontseat(const pb::Frontseat& in, frontseat::FrontseatParams& out) {
   }
   if (in.has_max_rudder_deg()) out.max_rudder_deg = in.max_rudder_deg();
   if (in.has_full_mix_rudder_deg()) out.full_mix_rudder_deg = in.full_mix_rudder_deg();
+  if (in.has_heading_derivative_on_measurement()) {
+    out.heading_derivative_on_measurement = in.heading_derivative_on_measurement();
+  }
 }
 
 void read_auction(const pb::Auction& in, auction::AuctionParams& out) {

@@ -8,7 +8,9 @@
 // Follower: keeps the point queue fed by its target, pops captured/slipped points and forwards
 // them to its own follower, measures the range along the trail, and returns a course peak at
 // the bearing to the next point with a speed peak at u_d (Eq. 2, plus Eq. 3/4 coupling from
-// fresh neighbour errors). With an empty queue it heads for the target at
+// fresh neighbour errors). The course is pure pursuit: the bearing to the first queued point
+// course_lookahead_m away, or (course_extension_chord_m > 0) to the point that far on the
+// trail extended past its newest point. With an empty queue it heads for the target at
 // empty_queue_speed_fraction x u_n.
 //
 // Outgoing points (seeded or popped) are addressed to the follower; while no follower is known

@@ -64,6 +64,13 @@ struct ConvoyPdParams {
   /// 0 steers at the next point, as the paper does. A lookahead of a few metres keeps a
   /// slow-yawing hull from snaking between 1 m points.
   double course_lookahead_m = 5.0;
+  /// A follower's queue reaches only to its target (about r_d ahead; less for k >= 2, whose
+  /// points arrive as the vehicle ahead passes them), so a lookahead beyond r_d was never met
+  /// and the follower steered at a point a few metres off, snaking. With this > 0, when no
+  /// queued point is course_lookahead_m away the trail is extended past its newest point along
+  /// the chord over its last this-many metres, and the follower steers at the point of the
+  /// extension course_lookahead_m away. 0 = off (steer at the newest point).
+  double course_extension_chord_m = 0.0;
   double priority = 200.0;
   void validate(const std::string& prefix = "convoy_pd") const;
 };

@@ -3,6 +3,7 @@
 // pMarinePID + im300 (convoy-facts section 7):
 //
 //   rudder  = PID_heading(wrap180(desired - current heading)), clipped to +-max_rudder_deg
+//             (with heading_derivative_on_measurement, kd acts on -d(heading)/dt instead)
 //   thrust  = speed x speed_factor                       (SpeedMode::kSpeedFactor), or
 //             last thrust + PID_speed(desired - current)  (SpeedMode::kIncrementalPid)
 //             clipped to [0, max_thrust_pct]
@@ -39,6 +40,10 @@ struct FrontseatParams {
   double speed_factor_pct_per_mps = 20.0;  ///< only for kSpeedFactor
   double max_rudder_deg = 100.0;           ///< pMarinePID's rudder clip
   double full_mix_rudder_deg = 30.0;       ///< im300: this rudder gives mix 1
+  /// Take the heading derivative on the measured heading (minus its rate) rather than on the
+  /// error: the helm's course moves in 1 deg steps, and each step otherwise gives a
+  /// derivative kick that the hull answers with a wiggle. false = pMarinePID's behaviour.
+  bool heading_derivative_on_measurement = false;
   double max_thrust_pct = 100.0;
   double min_speed_mps = 0.001;  ///< desired speeds below this mean all stop
   double stale_timeout_s = 2.0;
@@ -85,6 +90,7 @@ class Frontseat {
   double heading_deg_ = 0.0;
   double speed_mps_ = 0.0;
   double nav_stamp_s_ = 0.0;
+  double heading_unwrapped_deg_ = 0.0;  ///< the measured heading, continuous across 0/360
   double thrust_pct_ = 0.0;
 };
 

@@ -34,6 +34,9 @@ class ScalarPid {
 
   /// Runs one update with error e at time time_s; returns the clamped output.
   double run(double error, double time_s);
+  /// As run(error, time_s), but the derivative term is taken on derivative_signal instead of
+  /// the error (e.g. minus the measured heading: no derivative kick from setpoint steps).
+  double run(double error, double time_s, double derivative_signal);
 
   void reset();
 
@@ -44,7 +47,7 @@ class ScalarPid {
  private:
   PidGains gains_;
   bool started_ = false;
-  double last_error_ = 0.0;
+  double last_derivative_signal_ = 0.0;
   double last_time_s_ = 0.0;
   double last_output_ = 0.0;
   double integral_ = 0.0;
