@@ -43,5 +43,5 @@ target_link_libraries(convoy_bench PRIVATE convoy_run_report convoy_mission CLI1
 convoy_warnings(convoy_bench)
 
 add_executable(sim_server tools/sim_server.cpp)
-target_link_libraries(sim_server PRIVATE convoy_dds convoy_hull convoy_mission CLI11::CLI11)
+target_link_libraries(sim_server PRIVATE convoy_dds convoy_runner convoy_hull convoy_mission CLI11::CLI11)
 convoy_warnings(sim_server)

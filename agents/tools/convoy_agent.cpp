@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   std::string mission_path = "missions/stress_circuit.pbtxt";
   std::string policy;
   bool verbose = false;
+  int agents = 0;
   convoy::dds::DdsOptions dds;
   app.add_option("--name", name, "vehicle name (one of the mission's vehicles)")->required();
   app.add_option("--mission", mission_path, "mission file (protobuf text format)")
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
   app.add_option("--policy", policy, "baseline, pd or pd_psc (default: the mission's)")
       ->check(CLI::IsMember({"baseline", "pd", "pd_psc"}));
   app.add_flag("--verbose", verbose, "log role changes");
+  app.add_option("--agents", agents, "total vehicles (extras placed as convoy_bench places them)")
+      ->check(CLI::Range(2, 200));
   convoy::dds::add_dds_options(app, dds);
   try {
     app.parse(argc, argv);
@@ -60,8 +63,11 @@ int main(int argc, char** argv) {
 
   try {
     convoy::install_shutdown_handlers();
-    convoy::mission::MissionConfig m = convoy::mission::load_mission(mission_path);
-    if (!policy.empty()) m.policy = policy_of(policy);
+    convoy::runner::RunOptions run_options;
+    if (agents > 0) run_options.agents = agents;
+    if (!policy.empty()) run_options.policy = policy_of(policy);
+    const convoy::mission::MissionConfig m =
+        convoy::runner::apply_options(convoy::mission::load_mission(mission_path), run_options);
     bool known = false;
     for (const auto& v : m.vehicles) known |= v.name == name;
     if (!known) {

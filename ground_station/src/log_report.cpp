@@ -95,8 +95,12 @@ runner::RunResult report_from_log(const FleetLog& log, const ReportOptions& opti
         r.tracks.begin(), r.tracks.begin() + static_cast<std::ptrdiff_t>(chain.size()));
     r.metrics = metrics::compute_convoy_metrics(ordered, mp);
   }
-  r.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  // The run's own wall time, from its warp (the report's computing time otherwise).
+  r.wall_seconds = log.header.warp() > 0.0
+                       ? end_s / log.header.warp()
+                       : std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                       wall_start)
+                             .count();
   return r;
 }
 

@@ -35,9 +35,12 @@ using convoy::gs::GroundStation;
 struct Settings {
   convoy::dds::DdsOptions dds;
   std::string mission_path = "missions/stress_circuit.pbtxt";
+  int agents = 0;
+  std::string policy;
 };
 
 struct TaskArgs {
+  double at_s = -1.0;
   std::string points;
   double speed_mps = -1.0;
   int laps = 0;
@@ -75,16 +78,25 @@ class Station {
 };
 
 convoy::mission::MissionConfig mission_of(const Settings& s) {
-  return convoy::mission::load_mission(s.mission_path);
+  convoy::runner::RunOptions o;
+  if (s.agents > 0) o.agents = s.agents;
+  if (s.policy == "baseline") o.policy = convoy::behaviours::Policy::kBaseline;
+  if (s.policy == "pd") o.policy = convoy::behaviours::Policy::kPd;
+  if (s.policy == "pd_psc") o.policy = convoy::behaviours::Policy::kPdPsc;
+  return convoy::runner::apply_options(convoy::mission::load_mission(s.mission_path), o);
 }
 
 // Posts a task and re-posts it every rebid period until its bid window closes (the auction's
 // issuer duty), then waits for the winner to report its new role.
-int post_task(Station& station, const Settings& s, convoy::fleet::Task task) {
+int post_task(Station& station, const Settings& s, convoy::fleet::Task task, double at_s) {
   const auto m = mission_of(s);
   GroundStation& gs = station.get();
   task.issuer = "gs";
-  task.posted_s = gs.now_s();
+  task.posted_s = gs.now_s(60.0);
+  while (task.posted_s < at_s && !convoy::shutdown_requested()) {
+    gs.poll(0.01);
+    task.posted_s = gs.now_s();
+  }
   const double close_s = task.posted_s + m.auction.bid_window_s;
   double last_post_s = -1e9;
   convoy::gs::StatusBoard board;
@@ -125,7 +137,7 @@ int task_waypoint(Station& station, const Settings& s, const TaskArgs& a) {
                               : convoy::mission::parse_point_string(a.points, "--points");
   t.speed_mps = a.speed_mps > 0.0 ? a.speed_mps : m.waypoint.speed_mps;
   t.laps = a.laps > 0 ? a.laps : m.waypoint.laps;
-  return post_task(station, s, t);
+  return post_task(station, s, t, a.at_s);
 }
 
 // A convoy task behind `target` (default: the tail of the longest chain heard), for vehicles
@@ -165,7 +177,7 @@ int task_convoy(Station& station, const Settings& s, const TaskArgs& a) {
   const auto pos = std::find(chain.begin(), chain.end(), t.target);
   t.chain.assign(chain.begin(), pos == chain.end() ? chain.end() : pos + 1);
   if (pos == chain.end()) t.chain.push_back(t.target);
-  return post_task(station, s, t);
+  return post_task(station, s, t, a.at_s);
 }
 
 int status(Station& station, const StatusArgs& a) {
@@ -191,6 +203,7 @@ int status(Station& station, const StatusArgs& a) {
 int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
   const auto m = mission_of(s);
   GroundStation& gs = station.get();
+  const double start_s = gs.now_s(60.0);
   convoy::log::LogHeader h;
   h.set_mission(s.mission_path);
   h.set_policy(convoy::behaviours::to_string(m.policy));
@@ -199,11 +212,11 @@ int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
                           : m.convoy_pd.ideal_range_m);
   h.set_vehicles(static_cast<int>(m.vehicles.size()));
   h.set_seed(m.seed);
+  h.set_warp(gs.warp());
   if (!a.out.empty())
     std::filesystem::create_directories(std::filesystem::absolute(a.out).parent_path());
   convoy::gs::LogWriter writer(a.out, h);
   convoy::gs::StatusBoard board;
-  const double start_s = gs.now_s(30.0);
   std::optional<double> complete_s;
   while (!convoy::shutdown_requested()) {
     const auto inbox = gs.poll(0.1);
@@ -276,6 +289,10 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
     convoy::dds::add_dds_options(app, s.dds);
     app.add_option("--mission", s.mission_path, "mission file (defaults of tasks, log header)")
         ->capture_default_str();
+    app.add_option("--agents", s.agents, "total vehicles, as given to sim_server and the agents")
+        ->check(CLI::Range(2, 200));
+    app.add_option("--policy", s.policy, "the agents' policy, for the log header")
+        ->check(CLI::IsMember({"baseline", "pd", "pd_psc"}));
   }
   TaskArgs ta;
   StatusArgs sa;
@@ -287,6 +304,7 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
   wp->add_option("--points", ta.points, "route \"x,y:x,y:...\" (default: the mission's circuit)");
   wp->add_option("--speed", ta.speed_mps, "leader speed, m/s")->check(CLI::Range(0.1, 2.0));
   wp->add_option("--laps", ta.laps, "laps of the route")->check(CLI::Range(1, 100));
+  wp->add_option("--at-s", ta.at_s, "post at this sim time (waits for it; default: now)");
   auto* cv = task->add_subcommand("convoy", "open the convoy to free vehicles behind a vehicle");
   cv->add_option("--target", ta.target, "vehicle to follow (default: the convoy's tail)");
   auto* st = app.add_subcommand("status", "live table of every vehicle's convoy state");

@@ -24,6 +24,7 @@
 #include "convoy/dds/vehicle_bus.h"
 #include "convoy/hull/hull_fleet.h"
 #include "convoy/mission/mission_loader.h"
+#include "convoy/runner/convoy_run.h"
 
 namespace {
 
@@ -43,6 +44,8 @@ int main(int argc, char** argv) {
   double duration_s = -1.0;
   double stale_s = 1.0;
   bool quiet = false;
+  int agents = 0;
+  double wait_agents_s = 15.0;
   convoy::dds::DdsOptions dds;
   app.add_option("--mission", mission_path, "mission file (protobuf text format)")
       ->capture_default_str();
@@ -55,6 +58,12 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.05, 60.0));
   app.add_flag("--quiet", quiet, "no progress lines");
+  app.add_option("--wait-agents-s", wait_agents_s,
+                 "hold the clock at 0 until every hull's agent is connected, or this long (wall)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 3600.0));
+  app.add_option("--agents", agents, "total vehicles (extras placed as convoy_bench places them)")
+      ->check(CLI::Range(2, 200));
   convoy::dds::add_dds_options(app, dds);
   try {
     app.parse(argc, argv);
@@ -67,7 +76,10 @@ int main(int argc, char** argv) {
 
   try {
     convoy::install_shutdown_handlers();
-    const convoy::mission::MissionConfig m = convoy::mission::load_mission(mission_path);
+    convoy::runner::RunOptions run_options;
+    if (agents > 0) run_options.agents = agents;
+    const convoy::mission::MissionConfig m =
+        convoy::runner::apply_options(convoy::mission::load_mission(mission_path), run_options);
     if (duration_s < 0.0) duration_s = m.duration_s;
     const auto qos = convoy::dds::QosLibrary::load(
         dds, {convoy::dds::kRoleNavigation, convoy::dds::kRoleThrusterCommand,
@@ -109,6 +121,23 @@ int main(int argc, char** argv) {
                    "sim_server: %zu hulls, warp %.1f, control period %.3f s, domains %d/%d\n",
                    names.size(), warp, m.control_period_s, dds.fleet_domain(), dds.bus_domain());
     }
+    // Discovery takes a moment: hold the clock until the agents are there (a vehicle that
+    // comes later simply finds the clock running).
+    const auto wait_until = std::chrono::steady_clock::now() +
+                            std::chrono::milliseconds(static_cast<long>(wait_agents_s * 1000));
+    std::size_t connected = 0;
+    while (!convoy::shutdown_requested() && std::chrono::steady_clock::now() < wait_until) {
+      connected = 0;
+      for (std::size_t i = 0; i < names.size(); ++i) connected += link.connected(i) ? 1 : 0;
+      if (connected == names.size()) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (!quiet || connected < names.size()) {
+      std::fprintf(stderr, "sim_server: %zu of %zu agents connected; clock starts\n", connected,
+                   names.size());
+    }
+    // Give the agents' other participant (the fleet) the same moment to find its peers.
+    if (connected > 0) std::this_thread::sleep_for(std::chrono::milliseconds(300));
     const auto wall_start = std::chrono::steady_clock::now();
     const double cpu_start = cpu_seconds();
     std::uint64_t control_step = 0;

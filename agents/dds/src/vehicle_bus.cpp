@@ -95,6 +95,14 @@ void SimBusLink::publish_nav(std::size_t index, const agent::NavInput& nav,
   nav_w_[index]->write(&w);
 }
 
+bool SimBusLink::connected(std::size_t index) const {
+  fdds::PublicationMatchedStatus pub;
+  fdds::SubscriptionMatchedStatus sub;
+  nav_w_[index]->get_publication_matched_status(pub);
+  cmd_r_[index]->get_subscription_matched_status(sub);
+  return pub.current_count > 0 && sub.current_count > 0;
+}
+
 std::vector<HullCommand> SimBusLink::take_commands() {
   std::vector<HullCommand> out;
   for (std::size_t i = 0; i < cmd_r_.size(); ++i) {

@@ -25,6 +25,8 @@ class GroundStation {
   /// Waits (wall time) until every matched reader acknowledged what was published, or timeout.
   void flush(double timeout_s);
   int fleet_domain() const { return options_.fleet_domain(); }
+  /// The sim server's time warp, from its clock (1 until a clock sample arrived).
+  double warp() const { return clock_->warp(); }
 
  private:
   dds::DdsOptions options_;

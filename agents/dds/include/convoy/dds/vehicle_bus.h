@@ -56,6 +56,8 @@ class SimBusLink {
   /// The newest valid command per hull since the last call.
   std::vector<HullCommand> take_commands();
   std::uint64_t rejected() const { return rejected_; }
+  /// True once hull `index`'s agent reads its navigation and writes its commands.
+  bool connected(std::size_t index) const;
 
  private:
   Participant& participant_;

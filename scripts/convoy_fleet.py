@@ -1,0 +1,201 @@
+"""Starts and stops the distributed convoy's processes on this machine (sim_server, one
+convoy_agent per vehicle, convoy_gs) for scripts/demo, scripts/bench_dds and the DDS tests.
+
+Every process runs in its own process group; stop() sends SIGINT, waits, then SIGKILLs what is
+left, and removes the shared-memory segments that killed processes leave behind (fastdds shm
+clean). Each fleet uses its own DDS domain (fleet = domain, vehicle bus = domain + 1).
+"""
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BIN = os.path.join(ROOT, "build", "bin")
+DEFAULT_MISSION = os.path.join(ROOT, "missions", "stress_circuit.pbtxt")
+STATS = re.compile(r"stats (.*)$")
+
+
+def shm_files():
+    try:
+        return {f for f in os.listdir("/dev/shm") if f.startswith(("fastrtps_", "fast_datasharing"))}
+    except FileNotFoundError:
+        return set()
+
+
+def shm_clean():
+    """Removes segments no live process holds (what a SIGKILLed participant leaves)."""
+    subprocess.run(["fastdds", "shm", "clean"], stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL, check=False)
+
+
+class Fleet:
+    def __init__(self, workdir, domain, mission=DEFAULT_MISSION, warp=10.0, agents=None,
+                 vehicles=None, qos=None, qos_set=None, participant_profile=None, policy=None):
+        self.workdir = workdir
+        os.makedirs(workdir, exist_ok=True)
+        self.domain = domain
+        self.mission = mission
+        self.warp = warp
+        self.agents = agents
+        self.policy = policy
+        self.vehicles = vehicles or ["abe", "ben", "cal", "deb", "eve"]
+        self.common = ["--domain", str(domain)]
+        if qos:
+            self.common += ["--qos", qos]
+        if qos_set:
+            self.common += ["--qos-set", qos_set]
+        if participant_profile:
+            self.common += ["--participant-profile", participant_profile]
+        self.procs = {}
+
+    # ---- processes ----
+    def _start(self, key, argv, stdout=None):
+        log = open(os.path.join(self.workdir, key + ".log"), "w")
+        p = subprocess.Popen(argv, stdout=stdout or log, stderr=log, cwd=ROOT,
+                             start_new_session=True)
+        self.procs[key] = (p, log)
+        return p
+
+    def mission_args(self):
+        a = ["--mission", self.mission]
+        if self.agents:
+            a += ["--agents", str(self.agents)]
+        return a
+
+    def start_sim(self, duration_s=None):
+        argv = [os.path.join(BIN, "sim_server"), "--warp", str(self.warp), "--quiet"]
+        if duration_s:
+            argv += ["--duration-s", str(duration_s)]
+        return self._start("sim_server", argv + self.mission_args() + self.common)
+
+    def start_agent(self, name):
+        argv = [os.path.join(BIN, "convoy_agent"), "--name", name, "--verbose"]
+        if self.policy:
+            argv += ["--policy", self.policy]
+        return self._start("agent_" + name, argv + self.mission_args() + self.common)
+
+    def gs_argv(self, *args):
+        argv = [os.path.join(BIN, "convoy_gs")] + self.mission_args() + self.common
+        if self.policy:
+            argv += ["--policy", self.policy]
+        return argv + list(args)
+
+    def start_gs(self, key, *args, stdout=None):
+        return self._start(key, self.gs_argv(*args), stdout=stdout)
+
+    def gs(self, *args, timeout=60):
+        """Runs one convoy_gs command to completion; returns (exit code, stdout)."""
+        r = subprocess.run(self.gs_argv(*args), capture_output=True, text=True, timeout=timeout,
+                           cwd=ROOT)
+        return r.returncode, r.stdout + r.stderr
+
+    def kill(self, key, sig=signal.SIGKILL):
+        p, _ = self.procs[key]
+        if p.poll() is None:
+            os.killpg(p.pid, sig)
+        p.wait(timeout=20)
+
+    def wait(self, key, timeout):
+        p, _ = self.procs[key]
+        return p.wait(timeout=timeout)
+
+    def stop(self):
+        """SIGINT to everything still running, then SIGKILL after 10 s; cleans SHM."""
+        for p, _ in self.procs.values():
+            if p.poll() is None:
+                try:
+                    os.killpg(p.pid, signal.SIGINT)
+                except ProcessLookupError:
+                    pass
+        deadline = time.time() + 10
+        for p, _ in self.procs.values():
+            try:
+                p.wait(timeout=max(0.1, deadline - time.time()))
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait()
+        for _, log in self.procs.values():
+            log.close()
+        shm_clean()
+
+    # ---- results ----
+    def stats(self):
+        """The 'stats key=value ...' line each process prints at exit, by process key."""
+        out = {}
+        for key in self.procs:
+            try:
+                text = open(os.path.join(self.workdir, key + ".log")).read()
+            except OSError:
+                continue
+            for line in text.splitlines():
+                m = STATS.search(line)
+                if m:
+                    out[key] = {k: float(v) for k, v in
+                                (kv.split("=") for kv in m.group(1).split())}
+        return out
+
+    def log_text(self, key):
+        return open(os.path.join(self.workdir, key + ".log")).read()
+
+
+def run_convoy(fleet, log_path, laps=None, start_vehicles=None, hold_s=1.0):
+    """Starts the sim server, the agents and a logging ground station, posts the waypoint task,
+    and returns once the task is taken (the logger runs on until the route is complete)."""
+    # Agents and the logger first: they wait for the sim clock, so the run starts at t = 0
+    # with everyone listening, as convoy_bench does.
+    for v in (start_vehicles if start_vehicles is not None else fleet.vehicles):
+        fleet.start_agent(v)
+    fleet.start_gs("gs_log", "log", "--out", log_path, "--until-complete")
+    time.sleep(hold_s)
+    fleet.start_sim()
+    args = ["task", "waypoint", "--at-s", "1.0"]  # the mission's task time, as convoy_bench
+    if laps:
+        args += ["--laps", str(laps)]
+    code, text = fleet.gs(*args)
+    if code != 0:
+        raise RuntimeError("task waypoint failed: " + text.strip())
+    return text.strip()
+
+
+def report_json(log_path):
+    import json
+    r = subprocess.run([os.path.join(BIN, "convoy_gs"), "report", log_path, "--json"],
+                       capture_output=True, text=True, cwd=ROOT, timeout=120)
+    if not r.stdout.strip():
+        raise RuntimeError("report failed: " + r.stderr.strip())
+    return json.loads(r.stdout)["runs"][0]
+
+
+def dump_records(log_path, kind):
+    """Records of one kind ('status', 'node_report', ...) from a fleet log, as dicts of the
+    scalar fields (parsed from convoy_gs dump)."""
+    r = subprocess.run([os.path.join(BIN, "convoy_gs"), "dump", log_path], capture_output=True,
+                       text=True, cwd=ROOT, timeout=120)
+    out = []
+    pat = re.compile(r"(\w+): (\"[^\"]*\"|[-\w.+]+)")
+    for line in r.stdout.splitlines():
+        m = re.match(r"([\d.]+) received_sim_s: \S+ (\w+) \{(.*)\}$", line)
+        if not m or m.group(2) != kind:
+            continue
+        rec = {"received_sim_s": float(m.group(1))}
+        for k, v in pat.findall(m.group(3)):
+            if v.startswith('"'):
+                rec[k] = v.strip('"')
+            elif v in ("true", "false"):
+                rec[k] = v == "true"
+            else:
+                try:
+                    rec[k] = float(v)
+                except ValueError:
+                    rec[k] = v
+        out.append(rec)
+    return out
+
+
+if __name__ == "__main__":
+    print("library module; see scripts/demo", file=sys.stderr)
+    sys.exit(2)

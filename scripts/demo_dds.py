@@ -1,0 +1,64 @@
+#!/usr/bin/python3
+"""The main job: the five-vehicle convoy as separate DDS processes on this machine.
+
+Starts the sim server, one convoy_agent per vehicle and the ground station (DDS over
+loopback and shared memory, no other server), posts the waypoint task, lets the convoy form
+by auction over DDS, shows the ground station's live status while it runs the stress circuit,
+and ends with Table I and the Fig. 7/8 plots from the ground station's log (out/demo/).
+Ctrl-C stops everything cleanly.
+"""
+
+import argparse
+import os
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import convoy_fleet  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--mission", default=convoy_fleet.DEFAULT_MISSION)
+    ap.add_argument("--warp", type=float, default=10.0, help="sim seconds per wall second")
+    ap.add_argument("--laps", type=int, default=None, help="laps (default: the mission's)")
+    ap.add_argument("--agents", type=int, default=None, help="vehicles (default: the mission's 5)")
+    ap.add_argument("--domain", type=int, default=int(os.environ.get("CONVOY_DOMAIN", "0")),
+                    help="fleet DDS domain (the vehicle bus is domain + 1)")
+    ap.add_argument("--out", default=os.path.join(convoy_fleet.ROOT, "out", "demo"))
+    ap.add_argument("--quiet", action="store_true", help="no live status table")
+    a = ap.parse_args()
+
+    os.makedirs(a.out, exist_ok=True)
+    log_path = os.path.join(a.out, "fleet.log")
+    vehicles = None
+    if a.agents and a.agents != 5:
+        vehicles = ["abe", "ben", "cal", "deb", "eve"][: a.agents] + [
+            "v%02d" % i for i in range(6, a.agents + 1)]
+    fleet = convoy_fleet.Fleet(os.path.join(a.out, "processes"), a.domain, mission=a.mission,
+                               warp=a.warp, agents=a.agents, vehicles=vehicles)
+    try:
+        print("demo: sim server, %d agents and the ground station on DDS domains %d/%d, warp %g"
+              % (len(fleet.vehicles), a.domain, a.domain + 1, a.warp), flush=True)
+        print("demo: " + convoy_fleet.run_convoy(fleet, log_path, laps=a.laps), flush=True)
+        status = ["status", "--until-complete"]
+        out = subprocess.DEVNULL if a.quiet else None
+        subprocess.run(fleet.gs_argv(*status), cwd=convoy_fleet.ROOT, stdout=out, check=False)
+        fleet.wait("gs_log", timeout=120)
+    except KeyboardInterrupt:
+        print("\ndemo: interrupted; stopping every process", flush=True)
+        fleet.stop()
+        return 130
+    finally:
+        fleet.stop()
+    print("demo: the ground station's report of %s" % os.path.relpath(log_path), flush=True)
+    r = subprocess.run([os.path.join(convoy_fleet.BIN, "convoy_gs"), "report", log_path,
+                        "--out", a.out], cwd=convoy_fleet.ROOT)
+    print("demo: plots and CSV in %s; the log replays with convoy_gs report %s --json"
+          % (os.path.relpath(a.out), os.path.relpath(log_path)))
+    return r.returncode
+
+
+if __name__ == "__main__":
+    sys.exit(main())
