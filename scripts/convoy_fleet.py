@@ -21,15 +21,41 @@ STATS = re.compile(r"stats (.*)$")
 
 def shm_files():
     try:
-        return {f for f in os.listdir("/dev/shm") if f.startswith(("fastrtps_", "fast_datasharing"))}
+        return {f for f in os.listdir("/dev/shm") if f.startswith(("fastrtps_", "fast_datasharing", "sem.fastrtps_"))}
     except FileNotFoundError:
         return set()
 
 
-def shm_clean():
-    """Removes segments no live process holds (what a SIGKILLed participant leaves)."""
-    subprocess.run(["fastdds", "shm", "clean"], stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL, check=False)
+def shm_in_use():
+    """Names of /dev/shm files some live process has open or mapped."""
+    used = set()
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open("/proc/%s/maps" % pid) as f:
+                for line in f:
+                    i = line.find("/dev/shm/")
+                    if i >= 0:
+                        used.add(line[i + 9:].split()[0])
+            for fd in os.listdir("/proc/%s/fd" % pid):
+                target = os.readlink("/proc/%s/fd/%s" % (pid, fd))
+                if target.startswith("/dev/shm/"):
+                    used.add(target[9:])
+        except OSError:
+            continue
+    return used
+
+
+def shm_clean(keep=frozenset()):
+    """Removes Fast DDS segments no live process holds (what a SIGKILLed participant leaves;
+    `fastdds shm clean` misses port and data-sharing files), except those in `keep`."""
+    used = shm_in_use()
+    for name in shm_files() - used - set(keep):
+        try:
+            os.unlink(os.path.join("/dev/shm", name))
+        except OSError:
+            pass
 
 
 class Fleet:
@@ -51,6 +77,7 @@ class Fleet:
         if participant_profile:
             self.common += ["--participant-profile", participant_profile]
         self.procs = {}
+        self.shm_before = shm_files()  # other runs' segments: never touched
 
     # ---- processes ----
     def _start(self, key, argv, stdout=None):
@@ -120,7 +147,7 @@ class Fleet:
                 p.wait()
         for _, log in self.procs.values():
             log.close()
-        shm_clean()
+        shm_clean(keep=self.shm_before)
 
     # ---- results ----
     def stats(self):

@@ -47,13 +47,18 @@ runner::RunResult report_from_log(const FleetLog& log, const ReportOptions& opti
       reports[n->vehicle].push_back(*n);
     }
   }
-  if (start_s < 0.0) throw std::runtime_error("report: the log holds no waypoint task");
   if (reports.empty()) throw std::runtime_error("report: the log holds no node report");
+  // A log started after the task (another ground station posted it) covers what it heard.
+  if (start_s < 0.0) start_s = 1e18;
   double last_report_s = 0.0;
   for (auto& [name, list] : reports) {
     std::sort(list.begin(), list.end(),
               [](const auto& a, const auto& b) { return a.stamp_s < b.stamp_s; });
     last_report_s = std::max(last_report_s, list.back().stamp_s);
+  }
+  if (start_s > 1e17) {
+    start_s = last_report_s;
+    for (const auto& [name, list] : reports) start_s = std::min(start_s, list.front().stamp_s);
   }
   if (end_s < 0.0) end_s = last_report_s;
 
@@ -96,11 +101,10 @@ runner::RunResult report_from_log(const FleetLog& log, const ReportOptions& opti
     r.metrics = metrics::compute_convoy_metrics(ordered, mp);
   }
   // The run's own wall time, from its warp (the report's computing time otherwise).
-  r.wall_seconds = log.header.warp() > 0.0
-                       ? end_s / log.header.warp()
-                       : std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                       wall_start)
-                             .count();
+  r.wall_seconds =
+      log.header.warp() > 0.0
+          ? end_s / log.header.warp()
+          : std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;
 }
 

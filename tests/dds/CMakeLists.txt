@@ -7,3 +7,18 @@ function(convoy_dds_test name source)
 endfunction()
 convoy_dds_test(test_dds_fleet_port test_dds_fleet_port.cpp)
 convoy_dds_test(test_qos_profiles test_qos_profiles.cpp)
+
+add_executable(inject_faults inject_faults.cpp)
+target_link_libraries(inject_faults PRIVATE convoy_dds CLI11::CLI11)
+convoy_warnings(inject_faults)
+
+# Whole-system runs: sim_server, agents and ground stations as separate processes over DDS
+# (loopback, domains of their own, time warp 20), one at a time.
+find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+foreach(scenario nominal faults)
+  add_test(NAME dds_convoy_${scenario}
+           COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_convoy_dds.py ${scenario}
+                   --out ${CMAKE_BINARY_DIR}/test-out/dds_${scenario})
+  set_tests_properties(dds_convoy_${scenario} PROPERTIES LABELS "dds;integration" RUN_SERIAL TRUE
+                       TIMEOUT 400)
+endforeach()

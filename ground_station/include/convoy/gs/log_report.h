@@ -2,7 +2,8 @@
 // The convoy metrics of a DDS run, from the ground station's fleet log: the same RunResult
 // (and so the same table, JSON and plots) as convoy_bench. Pure code.
 //
-// The run covers the waypoint task's posting to the leader's route completion (its status
+// The run covers the waypoint task's posting (without one in the log: the first node report)
+// to the leader's route completion (its status
 // shows "waypoint:complete"; without one, the last node report). The convoy order is the
 // longest chain carried by a convoy task. Each vehicle's track is its node reports, resampled
 // on a common grid of sample_period_s (linear; headings along the shorter arc), since the

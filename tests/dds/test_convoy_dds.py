@@ -1,0 +1,179 @@
+#!/usr/bin/python3
+"""Whole-system DDS tests: sim_server, five convoy_agents and ground stations as separate
+processes on this machine (loopback and shared memory only, domains of their own, warp 20).
+
+  nominal  one lap: the convoy forms by auction, no collision, PTIC(all) within
+           PTIC_TOLERANCE of convoy_bench on the same mission; malformed samples injected
+           mid-run are dropped and counted by every receiver, and nothing acts on them.
+  faults   a vehicle that starts late still gets the task and its points and joins; killing
+           the ground station does not stop the convoy; killing a follower's target makes
+           that follower re-target the vehicle ahead and close the gap.
+
+Every process is stopped at the end (SIGINT, then SIGKILL) and shared memory left by killed
+processes is removed; the test fails if any of its processes or /dev/shm files outlive it.
+"""
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "scripts"))
+import convoy_fleet  # noqa: E402
+
+WARP = 20.0
+PTIC_TOLERANCE = 0.10  # |PTIC(all) over DDS - PTIC(all) of convoy_bench|, one lap
+FAILURES = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what, flush=True)
+    if not ok:
+        FAILURES.append(what)
+
+
+def sim_time(fleet, timeout=30):
+    """Current sim time, from the ground station's status snapshot."""
+    code, text = fleet.gs("status", "--once", timeout=timeout)
+    for line in text.splitlines():
+        if line.startswith("sim t = "):
+            return float(line.split()[3])
+    return -1.0
+
+
+def wait_sim(fleet, t_s):
+    while True:
+        now = sim_time(fleet)
+        if now >= t_s:
+            return now
+        time.sleep(max(0.2, (t_s - now) / WARP))
+
+
+def bench_ptic(laps):
+    r = subprocess.run([os.path.join(convoy_fleet.BIN, "convoy_bench"), "--policy", "pd_psc",
+                        "--laps", str(laps), "--json"], capture_output=True, text=True,
+                       cwd=convoy_fleet.ROOT, timeout=300)
+    return json.loads(r.stdout)["runs"][0]
+
+
+def nominal(out, domain):
+    fleet = convoy_fleet.Fleet(os.path.join(out, "processes"), domain, warp=WARP)
+    log_path = os.path.join(out, "fleet.log")
+    try:
+        print(convoy_fleet.run_convoy(fleet, log_path, laps=1), flush=True)
+        wait_sim(fleet, 60.0)
+        inj = subprocess.run([os.path.join(convoy_fleet.BIN, "inject_faults"), "--domain",
+                              str(domain), "--vehicle", "abe", "--recipient", "deb",
+                              "--rounds", "3"], capture_output=True, text=True, timeout=60)
+        check(inj.returncode == 0, "malformed samples injected: " + inj.stdout.strip())
+        fleet.wait("gs_log", timeout=600 / WARP * 20)
+    finally:
+        fleet.stop()
+    dds = convoy_fleet.report_json(log_path)
+    bench = bench_ptic(1)
+    print("DDS run:      PTIC(all) %.3f  I_s %.3f  I_t %.3f  collisions %d  chain %s"
+          % (dds["all"]["ptic"], dds["all"]["I_s"], dds["all"]["I_t"], dds["collisions"],
+             " > ".join(dds["chain"])))
+    print("convoy_bench: PTIC(all) %.3f  I_s %.3f  I_t %.3f  collisions %d  chain %s"
+          % (bench["all"]["ptic"], bench["all"]["I_s"], bench["all"]["I_t"],
+             bench["collisions"], " > ".join(bench["chain"])))
+    check(dds["convoy_formed"], "the convoy formed by auction over DDS")
+    check(dds["collisions"] == 0, "no collision")
+    check(abs(dds["all"]["ptic"] - bench["all"]["ptic"]) <= PTIC_TOLERANCE,
+          "PTIC(all) %.3f within %.2f of convoy_bench's %.3f"
+          % (dds["all"]["ptic"], PTIC_TOLERANCE, bench["all"]["ptic"]))
+    stats = fleet.stats()
+    for v in fleet.vehicles:
+        s = stats.get("agent_" + v, {})
+        check(s.get("rejected", 0) >= 6, "%s dropped and counted %d malformed fleet samples"
+              % (v, s.get("rejected", 0)))
+    check(stats.get("agent_abe", {}).get("rejected_nav", 0) >= 1,
+          "abe dropped malformed navigation on its bus")
+    check(stats.get("sim_server", {}).get("rejected_commands", 0) >= 1,
+          "the sim server dropped malformed thruster commands")
+
+
+def faults(out, domain):
+    late = "ben"
+    fleet = convoy_fleet.Fleet(os.path.join(out, "processes"), domain, warp=WARP)
+    log_a = os.path.join(out, "fleet_a.log")
+    log_b = os.path.join(out, "fleet_b.log")
+    try:
+        early = [v for v in fleet.vehicles if v != late]
+        print(convoy_fleet.run_convoy(fleet, log_a, laps=1, start_vehicles=early), flush=True)
+        wait_sim(fleet, 50.0)
+        fleet.start_agent(late)
+        print("started %s late" % late, flush=True)
+        wait_sim(fleet, 110.0)
+        fleet.kill("gs_log")  # the ground station dies (SIGKILL)
+        print("killed the ground station", flush=True)
+        wait_sim(fleet, 125.0)
+        fleet.start_gs("gs_log_b", "log", "--out", log_b, "--until-complete")
+        t_b = wait_sim(fleet, 150.0)
+        # The convoy order so far, from the statuses the new ground station hears.
+        statuses = convoy_fleet.dump_records(log_b, "status")
+        ranks = {}
+        for s in statuses:
+            if s.get("role") in ("leader", "follower"):
+                ranks[s["vehicle"]] = int(s.get("rank", 0))
+        chain = [v for v, _ in sorted(ranks.items(), key=lambda kv: kv[1])]
+        print("chain heard by the new ground station at t = %.0f s: %s"
+              % (t_b, " > ".join(chain)), flush=True)
+        check(len(chain) == 5 and late in chain, "the late vehicle joined the convoy")
+        victim = chain[2] if len(chain) >= 4 else None
+        if victim:
+            fleet.kill("agent_" + victim)
+            print("killed %s (k = 2)" % victim, flush=True)
+        fleet.wait("gs_log_b", timeout=600)
+    finally:
+        fleet.stop()
+    statuses = convoy_fleet.dump_records(log_b, "status")
+    if victim:  # it died right after its last node report
+        t_kill = max(r["stamp_s"] for r in convoy_fleet.dump_records(log_b, "node_report")
+                     if r["vehicle"] == victim)
+        print("%s's last report: t = %.1f s" % (victim, t_kill))
+    late_status = [s for s in statuses if s["vehicle"] == late]
+    check(any(s.get("role") == "follower" and s.get("queue_length", 0) > 0 for s in late_status),
+          "%s follows with trajectory points in its queue" % late)
+    check(any(s.get("in_range") for s in late_status), "%s gets in range" % late)
+    check(any(s.get("role") == "leader" and "waypoint:complete" in s.get("behaviours", "")
+              for s in statuses),
+          "the leader finished the route with the first ground station dead")
+    if victim:
+        behind, ahead = chain[3], chain[1]
+        after = [s for s in statuses if s["vehicle"] == behind and s["stamp_s"] > t_kill]
+        retarget = [s for s in after if s.get("target") == ahead]
+        check(bool(retarget), "%s re-targeted %s after %s died" % (behind, ahead, victim))
+        if retarget:
+            t_re = retarget[0]["stamp_s"]
+            closed = [s for s in retarget if s.get("in_range")]
+            check(bool(closed), "%s closed the gap to %s (re-targeted %.0f s after the kill%s)"
+                  % (behind, ahead, t_re - t_kill,
+                     ", in range %.0f s after" % (closed[0]["stamp_s"] - t_kill)
+                     if closed else ""))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("scenario", choices=["nominal", "faults"])
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--domain", type=int, default=None)
+    a = ap.parse_args()
+    domain = a.domain if a.domain is not None else {"nominal": 60, "faults": 64}[a.scenario]
+    os.makedirs(a.out, exist_ok=True)
+    shm_before = convoy_fleet.shm_files()
+    start = time.time()
+    {"nominal": nominal, "faults": faults}[a.scenario](a.out, domain)
+    left = subprocess.run(["pgrep", "-f", "--", "--domain %d( |$)" % domain], capture_output=True,
+                          text=True).stdout.split()
+    check(not left, "no process outlives the test")
+    check(not (convoy_fleet.shm_files() - shm_before), "no /dev/shm file left behind")
+    print("%s: %.0f s wall, %d failure(s)" % (a.scenario, time.time() - start, len(FAILURES)))
+    return 1 if FAILURES else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
