@@ -70,3 +70,7 @@ set_target_properties(convoy_agent_main PROPERTIES OUTPUT_NAME convoy_agent)
 target_link_libraries(convoy_agent_main PRIVATE convoy_dds convoy_runner convoy_mission
                                                 CLI11::CLI11)
 convoy_warnings(convoy_agent_main)
+
+add_executable(point_latency_bench dds/bench/point_latency_bench.cpp)
+target_link_libraries(point_latency_bench PRIVATE convoy_dds CLI11::CLI11)
+convoy_warnings(point_latency_bench)

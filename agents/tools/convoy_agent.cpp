@@ -3,14 +3,13 @@
 // bus (its hull's navigation in, thruster commands out). The autonomy is the same Agent as in
 // convoy_bench; it ticks once per navigation sample, on the sim server's clock.
 
-#include <sys/resource.h>
-
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <exception>
 #include <string>
 
+#include "convoy/common/process_cpu.h"
 #include "convoy/common/shutdown.h"
 #include "convoy/dds/dds_fleet_port.h"
 #include "convoy/dds/topics.h"
@@ -19,13 +18,6 @@
 #include "convoy/runner/convoy_run.h"
 
 namespace {
-
-double cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 convoy::behaviours::Policy policy_of(const std::string& name) {
   if (name == "baseline") return convoy::behaviours::Policy::kBaseline;
@@ -84,7 +76,6 @@ int main(int argc, char** argv) {
     convoy::agent::Agent agent(convoy::runner::agent_params_for(m, name), port);
 
     const auto wall_start = std::chrono::steady_clock::now();
-    const double cpu_start = cpu_seconds();
     double last_stamp_s = -1.0;
     double first_stamp_s = -1.0;
     std::uint64_t ticks = 0;
@@ -113,7 +104,7 @@ int main(int argc, char** argv) {
                  "published=%llu published_bytes=%llu received=%llu rejected=%llu "
                  "rejected_nav=%llu\n",
                  name.c_str(), first_stamp_s < 0.0 ? 0.0 : last_stamp_s - first_stamp_s, wall_s,
-                 cpu_seconds() - cpu_start, static_cast<unsigned long long>(ticks),
+                 convoy::process_cpu_seconds(), static_cast<unsigned long long>(ticks),
                  static_cast<unsigned long long>(c.published),
                  static_cast<unsigned long long>(c.published_bytes),
                  static_cast<unsigned long long>(c.received),

@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "convoy/common/process_cpu.h"
 #include "convoy/common/shutdown.h"
 #include "convoy/gs/fleet_log.h"
 #include "convoy/gs/ground_station.h"
@@ -232,6 +233,9 @@ int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
   writer.close();
   std::fprintf(stderr, "convoy_gs: logged %llu records to %s\n",
                static_cast<unsigned long long>(writer.records()), a.out.c_str());
+  std::fprintf(stderr, "convoy_gs: stats sim_s=%.1f cpu_s=%.3f records=%llu\n",
+               gs.now_s() - start_s, convoy::process_cpu_seconds(),
+               static_cast<unsigned long long>(writer.records()));
   return 0;
 }
 

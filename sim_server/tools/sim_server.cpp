@@ -7,8 +7,6 @@
 // t + one control period and steps the physics over that period with the commands that came
 // back, so an agent that answers within a period drives its hull exactly as in convoy_bench.
 
-#include <sys/resource.h>
-
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -18,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "convoy/common/process_cpu.h"
 #include "convoy/common/shutdown.h"
 #include "convoy/dds/participant.h"
 #include "convoy/dds/topics.h"
@@ -25,17 +24,6 @@
 #include "convoy/hull/hull_fleet.h"
 #include "convoy/mission/mission_loader.h"
 #include "convoy/runner/convoy_run.h"
-
-namespace {
-
-double cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Sim server: the Heron hulls of a mission on one clock, over DDS"};
@@ -139,7 +127,6 @@ int main(int argc, char** argv) {
     // Give the agents' other participant (the fleet) the same moment to find its peers.
     if (connected > 0) std::this_thread::sleep_for(std::chrono::milliseconds(300));
     const auto wall_start = std::chrono::steady_clock::now();
-    const double cpu_start = cpu_seconds();
     std::uint64_t control_step = 0;
     publish(control_step);
     double next_report_s = 60.0;
@@ -169,7 +156,7 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     std::fprintf(stderr,
                  "sim_server: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f rejected_commands=%llu\n",
-                 hulls.time_s(), wall_s, cpu_seconds() - cpu_start,
+                 hulls.time_s(), wall_s, convoy::process_cpu_seconds(),
                  static_cast<unsigned long long>(link.rejected()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim_server: %s\n", e.what());

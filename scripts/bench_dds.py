@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""Benchmarks of the distributed convoy (the figures in README): for each warp and fleet
+size asked, runs sim_server + N convoy_agents + a logging ground station as separate
+processes on this machine and prints, per run: CPU-seconds per sim-second of all processes
+together (from each process's own getrusage at exit), fleet payload bytes per second per
+vehicle, and the ground station's metrics (PTIC(all), I_s, I_t, collisions, formed).
+
+  scripts/bench_dds.py --warp 10                 the five-vehicle stress circuit at warp 10
+  scripts/bench_dds.py --warp 10 20 40 80 --laps 1   where the convoy stops behaving
+  scripts/bench_dds.py --agents 10 20 --laps 1       larger fleets
+"""
+
+import argparse
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import convoy_fleet  # noqa: E402
+
+
+def one_run(warp, agents, laps, domain, out, profile):
+    names = ["abe", "ben", "cal", "deb", "eve"][:agents] + ["v%02d" % i
+                                                            for i in range(6, agents + 1)]
+    work = os.path.join(out, "w%g_n%d" % (warp, agents))
+    fleet = convoy_fleet.Fleet(work, domain, warp=warp, agents=agents if agents != 5 else None,
+                               vehicles=names, participant_profile=profile)
+    log_path = os.path.join(work, "fleet.log")
+    try:
+        convoy_fleet.run_convoy(fleet, log_path, laps=laps, hold_s=1.0 + 0.1 * agents)
+        fleet.wait("gs_log", timeout=3600)
+    finally:
+        fleet.stop()
+    st = fleet.stats()
+    sim_s = st.get("sim_server", {}).get("sim_s", 0.0)
+    cpu = sum(s.get("cpu_s", 0.0) for s in st.values())
+    agents_st = [s for k, s in st.items() if k.startswith("agent_")]
+    bps = [s["published_bytes"] / s["sim_s"] for s in agents_st if s.get("sim_s", 0) > 0]
+    rep = convoy_fleet.report_json(log_path)
+    return {"warp": warp, "agents": agents, "laps": laps, "sim_s": sim_s,
+            "cpu_s": cpu, "cpu_s_per_sim_s": cpu / sim_s if sim_s else None,
+            "sim_cpu_s": st.get("sim_server", {}).get("cpu_s"),
+            "gs_cpu_s": st.get("gs_log", {}).get("cpu_s"),
+            "bytes_per_s_per_vehicle": sum(bps) / len(bps) if bps else None,
+            "ptic_all": rep["all"]["ptic"], "I_s": rep["all"]["I_s"], "I_t": rep["all"]["I_t"],
+            "collisions": rep["collisions"], "formed": rep["convoy_formed"],
+            "chain": rep["chain"]}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--warp", type=float, nargs="+", default=[10.0])
+    ap.add_argument("--agents", type=int, nargs="+", default=[5])
+    ap.add_argument("--laps", type=int, default=None)
+    ap.add_argument("--domain", type=int, default=80)
+    ap.add_argument("--participant-profile", default=None)
+    ap.add_argument("--out", default=os.path.join(convoy_fleet.ROOT, "out", "bench_dds"))
+    ap.add_argument("--json", action="store_true")
+    a = ap.parse_args()
+    rows = []
+    for n in a.agents:
+        for w in a.warp:
+            r = one_run(w, n, a.laps, a.domain, a.out, a.participant_profile)
+            rows.append(r)
+            if not a.json:
+                print("warp %5.1f  N %3d  sim %6.0f s  CPU %6.1f s = %.4f CPU-s/sim-s  "
+                      "(sim %.1f, gs %.1f)  %5.0f B/s/vehicle  PTIC(all) %4.0f%%  I_s %.2f  "
+                      "I_t %.2f  collisions %d  formed %s"
+                      % (w, n, r["sim_s"], r["cpu_s"], r["cpu_s_per_sim_s"] or 0,
+                         r["sim_cpu_s"] or 0, r["gs_cpu_s"] or 0,
+                         r["bytes_per_s_per_vehicle"] or 0, 100 * r["ptic_all"], r["I_s"],
+                         r["I_t"], r["collisions"], r["formed"]), flush=True)
+    if a.json:
+        print(json.dumps({"runs": rows}))
+
+
+if __name__ == "__main__":
+    main()
