@@ -14,7 +14,8 @@ import sys
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BIN = os.path.join(ROOT, "build", "bin")
+# The binaries of the build being tested (ctest sets CONVOY_BIN for build-asan/).
+BIN = os.environ.get("CONVOY_BIN", os.path.join(ROOT, "build", "bin"))
 DEFAULT_MISSION = os.path.join(ROOT, "missions", "stress_circuit.pbtxt")
 STATS = re.compile(r"stats (.*)$")
 

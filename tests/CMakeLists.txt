@@ -39,3 +39,7 @@ add_subdirectory(runner)
 add_subdirectory(auction)
 add_subdirectory(agent)
 add_subdirectory(dds)
+
+# The docker-compose five-agent run on podman (slow: builds an image; label "containers").
+add_test(NAME containers_compose COMMAND ${CMAKE_SOURCE_DIR}/tests/containers/test_compose.sh)
+set_tests_properties(containers_compose PROPERTIES LABELS containers RUN_SERIAL TRUE TIMEOUT 2400)

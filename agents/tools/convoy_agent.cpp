@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   std::string policy;
   bool verbose = false;
   int agents = 0;
+  double exit_idle_s = 0.0;
   convoy::dds::DdsOptions dds;
   app.add_option("--name", name, "vehicle name (one of the mission's vehicles)")->required();
   app.add_option("--mission", mission_path, "mission file (protobuf text format)")
@@ -43,6 +44,9 @@ int main(int argc, char** argv) {
   app.add_flag("--verbose", verbose, "log role changes");
   app.add_option("--agents", agents, "total vehicles (extras placed as convoy_bench places them)")
       ->check(CLI::Range(2, 200));
+  app.add_option("--exit-after-idle-s", exit_idle_s,
+                 "exit when navigation stops for this long (wall s) after it started; 0: never")
+      ->check(CLI::Range(0.0, 3600.0));
   convoy::dds::add_dds_options(app, dds);
   try {
     app.parse(argc, argv);
@@ -80,9 +84,16 @@ int main(int argc, char** argv) {
     double first_stamp_s = -1.0;
     std::uint64_t ticks = 0;
     convoy::agent::Role last_role = convoy::agent::Role::kIdle;
+    auto last_nav_wall = std::chrono::steady_clock::now();
     while (!convoy::shutdown_requested()) {
       const auto nav = link.wait_nav(0.2);
+      if (exit_idle_s > 0.0 && ticks > 0 &&
+          std::chrono::steady_clock::now() - last_nav_wall >
+              std::chrono::duration<double>(exit_idle_s)) {
+        break;  // the sim server has stopped
+      }
       if (!nav || nav->stamp_s <= last_stamp_s) continue;
+      last_nav_wall = std::chrono::steady_clock::now();
       last_stamp_s = nav->stamp_s;
       if (first_stamp_s < 0.0) first_stamp_s = nav->stamp_s;
       const convoy::frontseat::ThrusterPair cmd = agent.tick(nav->stamp_s, *nav);

@@ -21,6 +21,7 @@
 #include "convoy/dds/participant.h"
 #include "convoy/dds/topics.h"
 #include "convoy/dds/vehicle_bus.h"
+#include "convoy_typesPubSubTypes.h"
 #include "convoy/hull/hull_fleet.h"
 #include "convoy/mission/mission_loader.h"
 #include "convoy/runner/convoy_run.h"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   int agents = 0;
   double wait_agents_s = 15.0;
+  bool stop_when_complete = false;
   convoy::dds::DdsOptions dds;
   app.add_option("--mission", mission_path, "mission file (protobuf text format)")
       ->capture_default_str();
@@ -52,6 +54,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 3600.0));
   app.add_option("--agents", agents, "total vehicles (extras placed as convoy_bench places them)")
       ->check(CLI::Range(2, 200));
+  app.add_flag("--stop-when-complete", stop_when_complete,
+               "stop 5 sim s after the leader reports its route complete");
   convoy::dds::add_dds_options(app, dds);
   try {
     app.parse(argc, argv);
@@ -79,6 +83,13 @@ int main(int argc, char** argv) {
     convoy::dds::SimBusLink link(bus, names);
     convoy::dds::ClockWriter bus_clock(bus);
     convoy::dds::ClockWriter fleet_clock(fleet);
+    eprosima::fastdds::dds::DataReader* status_reader = nullptr;
+    if (stop_when_complete) {
+      status_reader = fleet.reader(
+          fleet.topic<convoy_idl::ConvoyStatusPubSubType>(convoy::dds::kConvoyStatusTopic),
+          convoy::dds::kRoleConvoyStatus);
+    }
+    double complete_s = -1.0;
 
     convoy::hull::EnvironmentParams env = m.environment;
     env.seed = m.seed;
@@ -147,6 +158,15 @@ int main(int argc, char** argv) {
       }
       for (long s = 0; s < steps_per_control; ++s) hulls.step();
       publish(++control_step);
+      if (status_reader != nullptr && complete_s < 0.0 && control_step % 10 == 0) {
+        for (const auto& st : convoy::dds::take_all<convoy_idl::ConvoyStatus>(status_reader)) {
+          if (st.role() == "leader" &&
+              st.behaviours().find("waypoint:complete") != std::string::npos) {
+            complete_s = hulls.time_s();
+          }
+        }
+      }
+      if (complete_s >= 0.0 && hulls.time_s() - complete_s >= 5.0) break;
       if (!quiet && hulls.time_s() >= next_report_s) {
         next_report_s += 60.0;
         std::fprintf(stderr, "sim_server: t = %.0f s\n", hulls.time_s());

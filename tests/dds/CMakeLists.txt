@@ -20,5 +20,5 @@ foreach(scenario nominal faults)
            COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_convoy_dds.py ${scenario}
                    --out ${CMAKE_BINARY_DIR}/test-out/dds_${scenario})
   set_tests_properties(dds_convoy_${scenario} PROPERTIES LABELS "dds;integration" RUN_SERIAL TRUE
-                       TIMEOUT 400)
+                       TIMEOUT 400 ENVIRONMENT "CONVOY_BIN=${CMAKE_BINARY_DIR}/bin")
 endforeach()

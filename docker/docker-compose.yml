@@ -1,0 +1,78 @@
+# The five-vehicle convoy in containers: the sim server, one container per vehicle (each its
+# own network namespace) and the ground station, on one bridge network. Fleet and vehicle bus
+# run over UDP (shared memory does not cross containers), discovery by multicast on the
+# bridge; QoS profiles come from the mounted qos/. The ground station writes its log, report
+# and plots to out/compose/ and exits 0 when the convoy formed (3 when it did not); the sim
+# server stops 5 sim s after the route is complete and the agents follow it.
+#
+#   docker compose -f docker/docker-compose.yml up --build --exit-code-from ground_station
+#   podman-compose -f docker/docker-compose.yml up --build     (see README: Containers)
+#
+# More vehicles: copy a vehicle service with a new name and add --agents N to every command
+# (the extra vehicles get the names v06, v07, ... and start near the others, as in
+# convoy_bench). Across hosts: docker-compose.discovery.yml adds a Fast DDS discovery server.
+
+x-convoy: &convoy
+  image: localhost/convoy-dds:latest
+  environment:
+    CONVOY_PARTICIPANT_PROFILE: convoy_participant_udp
+    FASTDDS_DEFAULT_PROFILES_FILE: /src/qos/convoy_qos.xml
+    CONVOY_DOMAIN: "0"
+  volumes:
+    - ../qos:/src/qos:ro
+  networks:
+    - fleet
+
+x-vehicle: &vehicle
+  <<: *convoy
+  depends_on:
+    - sim_server
+
+services:
+  sim_server:
+    <<: *convoy
+    build:
+      context: ..
+      dockerfile: docker/Dockerfile
+    command: [sim_server, --mission, /src/missions/stress_circuit.pbtxt, --warp, "10",
+              --stop-when-complete, --wait-agents-s, "120"]
+
+  abe:
+    <<: *vehicle
+    command: [convoy_agent, --name, abe, --mission, /src/missions/stress_circuit.pbtxt,
+              --exit-after-idle-s, "10", --verbose]
+  ben:
+    <<: *vehicle
+    command: [convoy_agent, --name, ben, --mission, /src/missions/stress_circuit.pbtxt,
+              --exit-after-idle-s, "10", --verbose]
+  cal:
+    <<: *vehicle
+    command: [convoy_agent, --name, cal, --mission, /src/missions/stress_circuit.pbtxt,
+              --exit-after-idle-s, "10", --verbose]
+  deb:
+    <<: *vehicle
+    command: [convoy_agent, --name, deb, --mission, /src/missions/stress_circuit.pbtxt,
+              --exit-after-idle-s, "10", --verbose]
+  eve:
+    <<: *vehicle
+    command: [convoy_agent, --name, eve, --mission, /src/missions/stress_circuit.pbtxt,
+              --exit-after-idle-s, "10", --verbose]
+
+  ground_station:
+    <<: *convoy
+    depends_on:
+      - sim_server
+    environment:
+      CONVOY_PARTICIPANT_PROFILE: convoy_participant_udp
+      FASTDDS_DEFAULT_PROFILES_FILE: /src/qos/convoy_qos.xml
+      CONVOY_DOMAIN: "0"
+      CONVOY_MISSION: /src/missions/stress_circuit.pbtxt
+      CONVOY_OUT: /out
+    volumes:
+      - ../qos:/src/qos:ro
+      - ../out/compose:/out
+    command: [/src/docker/ground_station.sh]
+
+networks:
+  fleet:
+    driver: bridge

@@ -1,0 +1,14 @@
+#!/bin/sh
+# The ground station service: logs the fleet, posts the mission's waypoint task, waits for the
+# route to be complete, then writes the report (Table I, JSON, CSV, plots) to /out. Its exit
+# status is the report's: 0 when the convoy formed, 3 when it did not, 1 on an error.
+set -u
+out=${CONVOY_OUT:-/out}
+mission=${CONVOY_MISSION:-/src/missions/stress_circuit.pbtxt}
+mkdir -p "$out"
+convoy_gs --mission "$mission" log --out "$out/fleet.log" --until-complete &
+log_pid=$!
+convoy_gs --mission "$mission" task waypoint --at-s 1.0 ${CONVOY_LAPS:+--laps "$CONVOY_LAPS"} || true
+wait "$log_pid"
+convoy_gs report "$out/fleet.log" --json > "$out/report.json"
+convoy_gs report "$out/fleet.log" --out "$out"
