@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     const auto qos = convoy::dds::QosLibrary::load(dds, roles);
     convoy::dds::Participant fleet(qos, dds.fleet_domain(), "agent_" + name);
     convoy::dds::Participant bus(qos, dds.bus_domain(), "agent_" + name + "_bus");
-    convoy::dds::DdsFleetPort port(fleet, name);
+    convoy::dds::DdsFleetPort port(fleet, name, convoy::dds::FleetEndpoint::kVehicle);
     convoy::dds::AgentBusLink link(bus, name);
     convoy::agent::Agent agent(convoy::runner::agent_params_for(m, name), port);
 

@@ -112,7 +112,9 @@ int main(int argc, char** argv) {
             k.course_over_ground_deg);
       }
       bus_clock.publish(t, warp, control_step);
-      fleet_clock.publish(t, warp, control_step);
+      // The fleet needs the clock for stamps, not for control: 2 Hz is plenty, and each
+      // sample wakes every ground station.
+      if (control_step % 5 == 0) fleet_clock.publish(t, warp, control_step);
     };
 
     if (!quiet) {

@@ -37,6 +37,7 @@ fi
 
 cleanup() {
   podman-compose -p "$project" -f "$compose_file" down >/dev/null 2>&1 || true
+  podman network rm -f "${project}_fleet" >/dev/null 2>&1 || true  # podman-compose 1.0 keeps it
   podman rmi -f localhost/convoy-dds:latest >/dev/null 2>&1 || true
   podman image prune -f >/dev/null 2>&1 || true  # the build stage's dangling layers
 }

@@ -49,7 +49,7 @@ class DdsFleetPort::NodeReportListener : public fdds::DataReaderListener {
   std::vector<std::string> lost;
 };
 
-DdsFleetPort::DdsFleetPort(Participant& p, std::string self)
+DdsFleetPort::DdsFleetPort(Participant& p, std::string self, FleetEndpoint endpoint)
     : participant_(p), self_(std::move(self)), report_listener_(new NodeReportListener) {
   auto* points = p.topic<convoy_idl::TrajectoryPointPubSubType>(kTrajectoryPointTopic);
   auto* errors = p.topic<convoy_idl::NeighbourErrorPubSubType>(kNeighbourErrorTopic);
@@ -72,10 +72,11 @@ DdsFleetPort::DdsFleetPort(Participant& p, std::string self)
                fdds::StatusMask::liveliness_changed() << fdds::StatusMask::subscription_matched());
   task_r_ = p.reader(tasks, kRoleTask);
   bid_r_ = p.reader(bids, kRoleBid);
-  status_r_ = p.reader(status, kRoleConvoyStatus);
+  if (endpoint == FleetEndpoint::kGroundStation) status_r_ = p.reader(status, kRoleConvoyStatus);
   command_r_ = p.reader(commands, kRoleGroundCommand);
   for (fdds::DataReader* r :
        {point_r_, error_r_, report_r_, task_r_, bid_r_, status_r_, command_r_}) {
+    if (r == nullptr) continue;
     r->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
     waitset_.attach_condition(r->get_statuscondition());
   }
@@ -146,7 +147,9 @@ std::vector<fleet::FleetMessage> DdsFleetPort::take_inbox() {
   add(take_all<convoy_idl::BidPubSubType::type>(bid_r_, &participant_));
   add(take_all<convoy_idl::TrajectoryPointPubSubType::type>(point_r_, &participant_));
   add(take_all<convoy_idl::NeighbourErrorPubSubType::type>(error_r_, &participant_));
-  add(take_all<convoy_idl::ConvoyStatusPubSubType::type>(status_r_, &participant_));
+  if (status_r_ != nullptr) {
+    add(take_all<convoy_idl::ConvoyStatusPubSubType::type>(status_r_, &participant_));
+  }
   add(take_all<convoy_idl::GroundCommandPubSubType::type>(command_r_, &participant_));
 
   // Node reports by hand: their infos map writers to vehicles, and an instance whose writers

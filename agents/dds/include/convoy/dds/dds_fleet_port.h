@@ -29,10 +29,15 @@ struct FleetPortCounters {
   std::map<std::string, std::uint64_t> published_by_kind;
 };
 
+/// What an endpoint listens to: a vehicle has no use for the others' convoy status (only the
+/// ground station shows it), and every reader it does not have is traffic it is not woken for.
+enum class FleetEndpoint { kVehicle, kGroundStation };
+
 class DdsFleetPort : public fleet::FleetPort {
  public:
   /// `self` names this endpoint (a vehicle, or "gs"); `participant` must outlive the port.
-  DdsFleetPort(Participant& participant, std::string self);
+  DdsFleetPort(Participant& participant, std::string self,
+               FleetEndpoint endpoint = FleetEndpoint::kGroundStation);
   ~DdsFleetPort() override;
 
   void publish(const fleet::FleetMessage& message) override;
