@@ -42,11 +42,32 @@
       </transport_descriptor>
     </transport_descriptors>
 
-    <!-- Everything on one machine (the demo, the tests): shared memory and loopback UDP. A
-         participant announces itself every second and is declared gone after 4 s of silence
-         (the default 20 s would leave a dead vehicle in the convoy for 200 sim seconds at
-         warp 10). -->
+    <!-- Everything on one machine (the demo, the tests): UDP on the loopback interface. Shared
+         memory was measured here too (convoy_participant_shm): the same latency, but 30 % more
+         CPU for the five-vehicle run (each sample wakes a listener thread through a semaphore)
+         and segments in /dev/shm that a killed process leaves behind. A participant announces
+         itself every second and is declared gone after 4 s of silence (the default 20 s would
+         leave a dead vehicle in the convoy for 200 sim seconds at warp 10). -->
     <participant profile_name="convoy_participant" is_default_profile="true">
+      <rtps>
+        <userTransports>
+          <transport_id>convoy_local</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>4</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- The same with shared memory for the user data between local processes. -->
+    <participant profile_name="convoy_participant_shm">
       <rtps>
         <userTransports>
           <transport_id>convoy_shm</transport_id>

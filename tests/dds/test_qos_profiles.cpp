@@ -165,6 +165,9 @@ TEST_F(QosProfiles, ParticipantProfiles) {
   ASSERT_EQ(f->get_participant_qos_from_profile("convoy_participant", p), ReturnCode_t::RETCODE_OK);
   EXPECT_DOUBLE_EQ(seconds(p.wire_protocol().builtin.discovery_config.leaseDuration), 4.0);
   EXPECT_FALSE(p.transport().use_builtin_transports);
+  EXPECT_EQ(p.transport().user_transports.size(), 1u);  // loopback UDP
+  ASSERT_EQ(f->get_participant_qos_from_profile("convoy_participant_shm", p),
+            ReturnCode_t::RETCODE_OK);
   EXPECT_EQ(p.transport().user_transports.size(), 2u);  // shared memory + loopback UDP
   ASSERT_EQ(f->get_participant_qos_from_profile("convoy_participant_udp", p),
             ReturnCode_t::RETCODE_OK);
