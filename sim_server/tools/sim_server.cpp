@@ -21,10 +21,10 @@
 #include "convoy/dds/participant.h"
 #include "convoy/dds/topics.h"
 #include "convoy/dds/vehicle_bus.h"
-#include "convoy_typesPubSubTypes.h"
 #include "convoy/hull/hull_fleet.h"
 #include "convoy/mission/mission_loader.h"
 #include "convoy/runner/convoy_run.h"
+#include "convoy_typesPubSubTypes.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Sim server: the Heron hulls of a mission on one clock, over DDS"};
