@@ -10,15 +10,23 @@ Ctrl-C stops everything cleanly.
 
 import argparse
 import os
+import signal
 import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import convoy_fleet  # noqa: E402
 
 
+def interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
 def main():
+    # Ctrl-C, and SIGTERM from a supervisor, both end in the clean stop below (SIGINT is set
+    # explicitly: a shell starting this in the background may have left it ignored).
+    signal.signal(signal.SIGINT, interrupt)
+    signal.signal(signal.SIGTERM, interrupt)
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mission", default=convoy_fleet.DEFAULT_MISSION)
     ap.add_argument("--warp", type=float, default=10.0, help="sim seconds per wall second")
@@ -47,6 +55,7 @@ def main():
         subprocess.run(fleet.gs_argv(*status), cwd=convoy_fleet.ROOT, stdout=out, check=False)
         fleet.wait("gs_log", timeout=120)
     except KeyboardInterrupt:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the stop
         print("\ndemo: interrupted; stopping every process", flush=True)
         fleet.stop()
         return 130
