@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
+#include <array>
+
 #include <cmath>
 #include <limits>
 
@@ -131,6 +135,84 @@ TEST(Agent, WinsTheWaypointTaskAndLeadsThenHaltStopsIt) {
   nav.stamp_s = 3.2;
   a.tick(3.2, nav);
   EXPECT_FALSE(a.snapshot().halted);
+}
+
+// A fleet port that also passes on "vehicle lost" signals, as the DDS port does from
+// liveliness.
+class SignallingPort : public fleet::FleetPort {
+ public:
+  explicit SignallingPort(fleet::FleetPort& inner) : inner_(inner) {}
+  void publish(const fleet::FleetMessage& m) override { inner_.publish(m); }
+  std::vector<fleet::FleetMessage> take_inbox() override { return inner_.take_inbox(); }
+  std::vector<std::string> take_lost_peers() override {
+    std::vector<std::string> out;
+    out.swap(lost);
+    return out;
+  }
+  std::vector<std::string> lost;
+
+ private:
+  fleet::FleetPort& inner_;
+};
+
+struct Trio {
+  fleet::MemoryBus bus{fleet::CommsParams{}, 1};
+  std::vector<std::unique_ptr<SignallingPort>> ports;
+  std::vector<std::unique_ptr<Agent>> agents;
+  std::vector<NavInput> navs;
+  double t = 0.0;
+  Trio() {
+    // In a line south of the route's first point, facing it: the order is a > b > c.
+    const char* names[] = {"a", "b", "c"};
+    for (int i = 0; i < 3; ++i) {
+      ports.push_back(std::make_unique<SignallingPort>(bus.connect(names[i])));
+      agents.push_back(std::make_unique<Agent>(params(names[i]), *ports.back()));
+      NavInput n;
+      n.y_m = 40.0 - 10.0 * i;
+      navs.push_back(n);
+    }
+    fleet::FleetPort& gs = bus.connect("gs");
+    fleet::Task task;
+    task.task_id = 1;
+    task.issuer = "gs";
+    task.points = {{0.0, 50.0}, {50.0, 50.0}};
+    gs.publish(task);
+    run(12.0, {true, true, true});
+  }
+  void run(double seconds, std::array<bool, 3> alive) {
+    for (const double end = t + seconds; t < end; t += 0.1) {
+      bus.advance_to(t);
+      for (int i = 0; i < 3; ++i) {
+        if (!alive[static_cast<std::size_t>(i)]) continue;
+        navs[static_cast<std::size_t>(i)].stamp_s = t;
+        agents[static_cast<std::size_t>(i)]->tick(t, navs[static_cast<std::size_t>(i)]);
+      }
+    }
+  }
+};
+
+TEST(Agent, ASilentTargetIsLostAndItsFollowerFollowsTheOneAhead) {
+  Trio trio;
+  Agent& c = *trio.agents[2];
+  ASSERT_EQ(c.auction().chain(), (std::vector<std::string>{"a", "b", "c"}));
+  ASSERT_EQ(c.snapshot().target, "b");
+  trio.run(5.0, {true, false, true});  // b falls silent: not yet lost (8 s)
+  EXPECT_EQ(c.snapshot().target, "b");
+  trio.run(5.0, {true, false, true});
+  EXPECT_EQ(c.snapshot().target, "a");
+  EXPECT_EQ(c.snapshot().rank, 1);
+  EXPECT_EQ(c.lost_peers(), (std::vector<std::string>{"b"}));
+  EXPECT_EQ(trio.agents[0]->snapshot().follower, "c");  // a hands its points on to c now
+}
+
+TEST(Agent, ALostSignalFromTheNetworkActsAtOnce) {
+  Trio trio;
+  trio.ports[2]->lost.push_back("b");
+  trio.run(0.2, {true, true, true});
+  EXPECT_EQ(trio.agents[2]->snapshot().target, "a");
+  // b's reports no longer count: it stays out of the chain.
+  trio.run(2.0, {true, true, true});
+  EXPECT_EQ(trio.agents[2]->auction().chain(), (std::vector<std::string>{"a", "c"}));
 }
 
 TEST(AgentParams, BadNameThrowsWithTheQuotedValue) {

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,18 @@ struct Vehicle {
   std::optional<Assignment> won;
 };
 
-// Runs the auctions for `poses` with a waypoint task to (0, 0); returns the vehicles.
-std::vector<Vehicle> run(const std::map<std::string, Pose>& poses, double drop_fraction = 0.0) {
+struct LateVehicle {
+  std::string name;
+  Pose pose;
+  double start_s = 0.0;
+};
+
+// Runs the auctions for `poses` with a waypoint task to (0, 0); returns the vehicles. A `late`
+// vehicle joins the radio at its start time.
+std::vector<Vehicle> run(const std::map<std::string, Pose>& poses, double drop_fraction = 0.0,
+                         const AuctionParams& params = AuctionParams{},
+                         const std::optional<LateVehicle>& late = std::nullopt,
+                         double duration_s = 30.0) {
   fleet::CommsParams comms;
   comms.drop_fraction = drop_fraction;
   comms.critical_range_m = 0.0;
@@ -35,16 +46,26 @@ std::vector<Vehicle> run(const std::map<std::string, Pose>& poses, double drop_f
     v.name = name;
     v.pose = pose;
     v.port = &bus->connect(name);
-    v.engine = std::make_unique<AuctionEngine>(name, AuctionParams{});
+    v.engine = std::make_unique<AuctionEngine>(name, params);
     vehicles.push_back(std::move(v));
   }
+  vehicles.reserve(vehicles.size() + 1);
   fleet::FleetPort& gs = bus->connect("gs");
   fleet::Task task;
   task.task_id = 1;
   task.issuer = "gs";
   task.points = {{0.0, 0.0}, {100.0, 0.0}};
-  for (int step = 0; step <= 300; ++step) {
+  const int steps = static_cast<int>(duration_s * 10.0);
+  for (int step = 0; step <= steps; ++step) {
     const double t = 0.1 * step;
+    if (late && step == static_cast<int>(late->start_s * 10.0)) {
+      Vehicle v;
+      v.name = late->name;
+      v.pose = late->pose;
+      v.port = &bus->connect(late->name);
+      v.engine = std::make_unique<AuctionEngine>(late->name, params);
+      vehicles.push_back(std::move(v));
+    }
     if (step % 5 == 0 && t <= 2.0) {
       task.posted_s = 0.0;
       gs.publish(task);
@@ -111,6 +132,52 @@ TEST(AuctionEngine, RebidsSurviveALossyRadio) {
   for (const Vehicle& v : vehicles) EXPECT_EQ(v.engine->chain(), chain) << v.name;
 }
 
+TEST(AuctionEngine, ALostVehicleLeavesTheChainForGood) {
+  auto vehicles =
+      run({{"a", {0.0, 10.0, 180.0}}, {"b", {20.0, 0.0, 90.0}}, {"c", {0.0, -30.0, 0.0}}});
+  AuctionEngine& c = *vehicles[2].engine;
+  ASSERT_EQ(c.chain(), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(c.target_of("c"), "b");
+  c.remove_vehicle("b");
+  EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "c"}));
+  EXPECT_EQ(c.target_of("c"), "a");  // the one behind follows the one ahead
+  EXPECT_EQ(c.rank_of("c"), 1);
+  EXPECT_EQ(c.rank_of("b"), -1);
+  EXPECT_EQ(c.target_of("a"), "");  // the leader follows nobody
+  fleet::Task old;                  // a stale task still naming b does not bring it back
+  old.task_id = 99;
+  old.kind = fleet::TaskKind::kConvoy;
+  old.chain = {"a", "b", "c"};
+  c.on_task(old);
+  EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "c"}));
+  c.remove_vehicle("c");  // never itself
+  EXPECT_EQ(c.chain().size(), 2u);
+}
+
+TEST(AuctionEngine, TheTailReopensTheConvoyForALateVehicle) {
+  AuctionParams p;
+  p.reopen_period_s = 5.0;
+  const auto vehicles = run({{"a", {0.0, 10.0, 180.0}}, {"b", {20.0, 0.0, 90.0}}}, 0.0, p,
+                            LateVehicle{"late", {30.0, 30.0, 0.0}, 12.0}, 40.0);
+  ASSERT_EQ(vehicles.size(), 3u);
+  for (const Vehicle& v : vehicles) {
+    EXPECT_EQ(v.engine->chain(), (std::vector<std::string>{"a", "b", "late"})) << v.name;
+  }
+  ASSERT_TRUE(vehicles[2].won.has_value());
+  EXPECT_EQ(vehicles[2].won->target, "b");
+  EXPECT_EQ(vehicles[2].won->rank, 2);
+  EXPECT_EQ(vehicles[2].won->task.points.size(), 2u);  // the route travels with the task
+}
+
+TEST(AuctionEngine, WithoutReopeningALateVehicleStaysOut) {
+  AuctionParams p;
+  p.reopen_period_s = 0.0;
+  const auto vehicles = run({{"a", {0.0, 10.0, 180.0}}, {"b", {20.0, 0.0, 90.0}}}, 0.0, p,
+                            LateVehicle{"late", {30.0, 30.0, 0.0}, 12.0}, 40.0);
+  EXPECT_FALSE(vehicles[2].won.has_value());
+  EXPECT_EQ(vehicles[0].engine->chain().size(), 2u);
+}
+
 TEST(AuctionParams, BadValuesThrow) {
   AuctionParams p;
   p.bid_window_s = 0.0;
@@ -120,6 +187,9 @@ TEST(AuctionParams, BadValuesThrow) {
   EXPECT_THROW(p.validate(), std::invalid_argument);
   p = {};
   p.turn_radius_m = -1.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.reopen_period_s = 1.0;  // shorter than the bid window
   EXPECT_THROW(p.validate(), std::invalid_argument);
 }
 

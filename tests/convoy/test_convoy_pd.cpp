@@ -67,6 +67,24 @@ TEST(ConvoyPdLeader, SeedsAPointPerSpacingWithTheLeadersState) {
   EXPECT_NEAR(last.turn_rate_degps, 2.0 * (1.0 - std::exp(-last.seed_time_s / 10.0)), 0.02);
 }
 
+TEST(ConvoyPdLeader, ANewFollowerGetsTheRecentTrailAgain) {
+  // The follower f1 was lost: f2, behind it, must get the trail f1 had been given.
+  BhvConvoyPd bhv("convoy", "lead", ConvoyPdParams{});
+  bhv.make_leader(1);
+  bhv.set_follower("f1");
+  Scene s;
+  for (int i = 0; i <= 50; ++i) s.at(bhv, 0.1 * i, 0.0, 0.1 * i, 0.0, 1.0);
+  const auto first = bhv.take_outgoing();
+  ASSERT_GE(first.size(), 5u);
+  bhv.set_follower("f2");
+  const auto again = bhv.take_outgoing();
+  ASSERT_EQ(again.size(), first.size());
+  for (std::size_t i = 0; i < again.size(); ++i) {
+    EXPECT_EQ(again[i].seq, first[i].seq);
+    EXPECT_EQ(again[i].recipient, "f2");
+  }
+}
+
 TEST(ConvoyPdFollower, KeepsOnlyPointsFromItsTargetForItself) {
   BhvConvoyPd bhv("convoy", "me", ConvoyPdParams{});
   bhv.make_follower("lead", 1);
