@@ -467,6 +467,47 @@
         <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
       </times>
     </data_writer>
+    <!-- Tasks and bids over a lossy link: every vehicle must hear every bid before the bid
+         window closes (2 sim s: 200 ms of wall time at warp 10), so lost samples are repaired
+         on a 20 ms heartbeat with an immediate NACK response. -->
+    <data_writer profile_name="lossy_radio.bid_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>10000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
+    </data_writer>
+    <data_writer profile_name="lossy_radio.task_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>2000</max_samples>
+          <max_instances>2000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
+    </data_writer>
     <!-- Node reports over a lossy link: several in a row can drop, so the deadline and the
          liveliness lease are longer, and a vehicle is not declared dead for a burst. -->
     <data_writer profile_name="lossy_radio.node_report_writer">

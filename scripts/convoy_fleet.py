@@ -61,7 +61,8 @@ def shm_clean(keep=frozenset()):
 
 class Fleet:
     def __init__(self, workdir, domain, mission=DEFAULT_MISSION, warp=10.0, agents=None,
-                 vehicles=None, qos=None, qos_set=None, participant_profile=None, policy=None):
+                 vehicles=None, qos=None, qos_set=None, participant_profile=None, policy=None,
+                 wrapper=None):
         self.workdir = workdir
         os.makedirs(workdir, exist_ok=True)
         self.domain = domain
@@ -77,13 +78,14 @@ class Fleet:
             self.common += ["--qos-set", qos_set]
         if participant_profile:
             self.common += ["--participant-profile", participant_profile]
+        self.wrapper = list(wrapper or [])  # e.g. ["ip", "netns", "exec", NAME]
         self.procs = {}
         self.shm_before = shm_files()  # other runs' segments: never touched
 
     # ---- processes ----
     def _start(self, key, argv, stdout=None):
         log = open(os.path.join(self.workdir, key + ".log"), "w")
-        p = subprocess.Popen(argv, stdout=stdout or log, stderr=log, cwd=ROOT,
+        p = subprocess.Popen(self.wrapper + argv, stdout=stdout or log, stderr=log, cwd=ROOT,
                              start_new_session=True)
         self.procs[key] = (p, log)
         return p
@@ -117,8 +119,8 @@ class Fleet:
 
     def gs(self, *args, timeout=60):
         """Runs one convoy_gs command to completion; returns (exit code, stdout)."""
-        r = subprocess.run(self.gs_argv(*args), capture_output=True, text=True, timeout=timeout,
-                           cwd=ROOT)
+        r = subprocess.run(self.wrapper + self.gs_argv(*args), capture_output=True, text=True,
+                           timeout=timeout, cwd=ROOT)
         return r.returncode, r.stdout + r.stderr
 
     def kill(self, key, sig=signal.SIGKILL):
@@ -170,7 +172,7 @@ class Fleet:
         return open(os.path.join(self.workdir, key + ".log")).read()
 
 
-def run_convoy(fleet, log_path, laps=None, start_vehicles=None, hold_s=1.0):
+def run_convoy(fleet, log_path, laps=None, start_vehicles=None, hold_s=1.0, task_at_s=1.0):
     """Starts the sim server, the agents and a logging ground station, posts the waypoint task,
     and returns once the task is taken (the logger runs on until the route is complete)."""
     # Agents and the logger first: they wait for the sim clock, so the run starts at t = 0
@@ -180,7 +182,7 @@ def run_convoy(fleet, log_path, laps=None, start_vehicles=None, hold_s=1.0):
     fleet.start_gs("gs_log", "log", "--out", log_path, "--until-complete")
     time.sleep(hold_s)
     fleet.start_sim()
-    args = ["task", "waypoint", "--at-s", "1.0"]  # the mission's task time, as convoy_bench
+    args = ["task", "waypoint", "--at-s", str(task_at_s)]  # 1 s: the mission's, as convoy_bench
     if laps:
         args += ["--laps", str(laps)]
     code, text = fleet.gs(*args)

@@ -15,7 +15,7 @@ convoy_warnings(inject_faults)
 # Whole-system runs: sim_server, agents and ground stations as separate processes over DDS
 # (loopback, domains of their own, time warp 20), one at a time.
 find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
-foreach(scenario nominal faults)
+foreach(scenario nominal faults lossy)
   add_test(NAME dds_convoy_${scenario}
            COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_convoy_dds.py ${scenario}
                    --out ${CMAKE_BINARY_DIR}/test-out/dds_${scenario})

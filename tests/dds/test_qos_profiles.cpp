@@ -147,7 +147,12 @@ TEST_F(QosProfiles, LossyRadioSetOverridesSomeRolesAndKeepsTheRest) {
   const QosLibrary lossy = QosLibrary::load(o, all_roles());
   EXPECT_EQ(lossy.writer_profile(kRoleTrajectoryPoint), "lossy_radio.trajectory_point_writer");
   EXPECT_EQ(lossy.reader_profile(kRoleTrajectoryPoint), "trajectory_point_reader");
-  EXPECT_EQ(lossy.writer_profile(kRoleTask), "task_writer");
+  EXPECT_EQ(lossy.writer_profile(kRoleGroundCommand), "ground_command_writer");
+  EXPECT_EQ(lossy.writer_profile(kRoleTask), "lossy_radio.task_writer");
+  // Bids must all be heard inside the 2 sim s bid window: fast repairs.
+  EXPECT_DOUBLE_EQ(
+      seconds(writer(lossy.writer_profile(kRoleBid)).reliable_writer_qos().times.heartbeatPeriod),
+      0.02);
   const DataWriterQos w = writer(lossy.writer_profile(kRoleTrajectoryPoint));
   EXPECT_DOUBLE_EQ(seconds(w.reliable_writer_qos().times.heartbeatPeriod), 0.02);
   EXPECT_EQ(w.history().kind, KEEP_ALL_HISTORY_QOS);

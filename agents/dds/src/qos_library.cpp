@@ -14,6 +14,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "convoy/common/validation.h"
+#include "convoy/dds/topics.h"
 
 namespace convoy::dds {
 
@@ -123,13 +124,13 @@ QosLibrary QosLibrary::load(const DdsOptions& options, const std::vector<std::st
       throw ConfigError("qos: reader profile " + quote_value(r) + " not found in " + lib.file_);
     }
   }
-  if (!lib.set_.empty()) {
+  if (!lib.set_.empty()) {  // a set overrides some role of some process: check them all
     bool any = false;
-    for (const std::string& role : roles) {
+    for (const std::string& role : all_roles()) {
       any |= lib.writer_profile(role) != role + "_writer" ||
              lib.reader_profile(role) != role + "_reader";
     }
-    if (!any && !roles.empty()) {
+    if (!any) {
       throw ConfigError("qos: profile set " + quote_value(lib.set_) + " has no profile in " +
                         lib.file_);
     }
