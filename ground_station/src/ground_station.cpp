@@ -41,9 +41,16 @@ double GroundStation::now_s(double timeout_s) {
 
 std::vector<fleet::FleetMessage> GroundStation::poll(double timeout_s) {
   auto inbox = port_.take_inbox();
-  if (!inbox.empty()) return inbox;
-  port_.wait_for_data(timeout_s);
-  return port_.take_inbox();
+  if (inbox.empty()) {
+    port_.wait_for_data(timeout_s);
+    inbox = port_.take_inbox();
+  }
+  std::vector<fleet::FleetMessage> clean;
+  clean.reserve(inbox.size());
+  for (auto& m : inbox) {
+    if (agent::sanitize(m, rejected_)) clean.push_back(std::move(m));
+  }
+  return clean;
 }
 
 void GroundStation::flush(double timeout_s) {

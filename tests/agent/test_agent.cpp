@@ -76,6 +76,20 @@ TEST(Sanitize, BadSamplesAreDroppedAndCountedByReason) {
   EXPECT_FALSE(sanitize(b, c));
   b.cost_m = 12.0;
   EXPECT_TRUE(sanitize(b, c));
+
+  fleet::ConvoyStatus s;  // what the ground station shows and logs
+  s.vehicle = "abe";
+  s.role = "follower";
+  s.target = "cal";
+  EXPECT_TRUE(sanitize(s, c));
+  s.range_error_m = kNaN;
+  EXPECT_FALSE(sanitize(s, c));
+  s.range_error_m = 1.0;
+  s.rank = -1;
+  EXPECT_FALSE(sanitize(s, c));
+  s.rank = 1;
+  s.target = "x y";
+  EXPECT_FALSE(sanitize(s, c));
 }
 
 AgentParams params(const std::string& name) {

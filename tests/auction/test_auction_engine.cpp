@@ -178,6 +178,67 @@ TEST(AuctionEngine, WithoutReopeningALateVehicleStaysOut) {
   EXPECT_EQ(vehicles[0].engine->chain().size(), 2u);
 }
 
+TEST(AuctionEngine, TwoClaimsOfOnePlaceKeepTheFirstNameAndTheOtherWithdraws) {
+  // b and c both think they won the place behind a (each missed the other's bid).
+  AuctionEngine c("c", AuctionParams{});
+  fleet::Task leader;
+  leader.task_id = 2;
+  leader.kind = fleet::TaskKind::kConvoy;
+  leader.issuer = "a";
+  leader.chain = {"a"};
+  leader.target = "a";
+  c.on_task(leader);
+  c.on_bid(fleet::Bid{2, "c", 5.0, 0.0});
+  c.tick(0.0, Pose{});
+  const auto won = c.tick(2.1, Pose{});  // c heard only its own bid: it wins
+  ASSERT_TRUE(won.won.has_value());
+  EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "c"}));
+  fleet::Task from_b = leader;  // b's "follow me" for the next place, same id as c's
+  from_b.task_id = 3;
+  from_b.issuer = "b";
+  from_b.target = "b";
+  from_b.chain = {"a", "b"};
+  from_b.posted_s = 2.1;
+  c.on_task(from_b);
+  EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "b"}));
+  EXPECT_FALSE(c.assigned());
+  const auto after = c.tick(2.2, Pose{});
+  EXPECT_TRUE(after.withdrawn);
+  // c now bids for the place behind b and wins it.
+  bool bid_for_b = false;
+  for (const auto& m : after.to_send) {
+    if (const auto* bid = std::get_if<fleet::Bid>(&m)) bid_for_b |= bid->task_id == 3;
+  }
+  EXPECT_TRUE(bid_for_b);
+  const auto again = c.tick(4.2, Pose{});
+  ASSERT_TRUE(again.won.has_value());
+  EXPECT_EQ(again.won->target, "b");
+  EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "b", "c"}));
+  // c's own voided re-posts, and chains built on them, are ignored from now on.
+  fleet::Task stale = from_b;
+  stale.task_id = 9;
+  stale.issuer = "x";
+  stale.chain = {"a", "c", "x"};
+  c.on_task(stale);
+  EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "b", "c"}));
+}
+
+TEST(AuctionEngine, TheKeeperIgnoresTheVoidedClaim) {
+  AuctionEngine b("b", AuctionParams{});
+  fleet::Task mine;
+  mine.task_id = 3;
+  mine.kind = fleet::TaskKind::kConvoy;
+  mine.issuer = "b";
+  mine.chain = {"a", "b"};
+  b.on_task(mine);
+  fleet::Task from_c = mine;
+  from_c.issuer = "c";
+  from_c.chain = {"a", "c"};
+  b.on_task(from_c);
+  EXPECT_EQ(b.chain(), (std::vector<std::string>{"a", "b"}));
+  EXPECT_FALSE(b.tick(0.1, Pose{}).withdrawn);
+}
+
 TEST(AuctionParams, BadValuesThrow) {
   AuctionParams p;
   p.bid_window_s = 0.0;

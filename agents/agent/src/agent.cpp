@@ -116,6 +116,15 @@ bool sanitize(const fleet::FleetMessage& message, RejectCounters& counters) {
     }
     bool operator()(const fleet::ConvoyStatus& m) const {
       if (!valid_vehicle_name(m.vehicle)) return r(c.bad_name);
+      if (!m.target.empty() && !valid_vehicle_name(m.target)) return r(c.bad_name);
+      if (!finite_all({m.range_error_m, m.speed_error_mps, m.desired_speed_mps,
+                       m.desired_heading_deg, m.stamp_s})) {
+        return r(c.non_finite);
+      }
+      if (m.rank < 0 || m.rank > 1000 || m.queue_length < 0 || m.behaviours.size() > 1000 ||
+          m.role.size() > 16 || !coordinate_ok(m.range_error_m)) {
+        return r(c.out_of_range);
+      }
       return true;
     }
     bool operator()(const fleet::GroundCommand& m) const {
@@ -297,6 +306,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   auction::AuctionEngine::Step step =
       auction_.tick(now_s, auction::Pose{nav.x_m, nav.y_m, nav.heading_deg});
   for (const fleet::FleetMessage& m : step.to_send) fleet_.publish(m);
+  if (step.withdrawn) role_ = Role::kIdle;  // another vehicle's claim to our place won
   if (step.won) apply(*step.won);
   if (const auto follower = auction_.follower()) convoy_pd_->set_follower(*follower);
   // Collision avoidance leaves the convoy law to space this vehicle from its target, and from

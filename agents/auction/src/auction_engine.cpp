@@ -6,12 +6,29 @@
 
 namespace convoy::auction {
 
+namespace {
+
+// Same place claimed: equal lengths, the same vehicles ahead, different claimants.
+bool same_place(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  return !a.empty() && a.size() == b.size() && a.back() != b.back() &&
+         std::equal(a.begin(), a.end() - 1, b.begin());
+}
+
+bool starts_with(const std::vector<std::string>& chain, const std::vector<std::string>& prefix) {
+  return chain.size() >= prefix.size() && std::equal(prefix.begin(), prefix.end(), chain.begin());
+}
+
+}  // namespace
+
 AuctionEngine::AuctionEngine(std::string self, const AuctionParams& params)
     : self_(std::move(self)), params_(params) {
   params_.validate();
 }
 
 void AuctionEngine::learn_chain(const std::vector<std::string>& chain_in) {
+  for (const auto& v : void_chains_) {
+    if (starts_with(chain_in, v)) return;
+  }
   std::vector<std::string> chain;
   for (const std::string& n : chain_in) {
     if (std::find(removed_.begin(), removed_.end(), n) == removed_.end()) chain.push_back(n);
@@ -36,7 +53,53 @@ int AuctionEngine::rank_of(const std::string& name) const {
   return it == chain_.end() ? -1 : static_cast<int>(it - chain_.begin());
 }
 
+void AuctionEngine::recompute_chain() {
+  chain_.clear();
+  for (const auto& [id, a] : auctions_) {
+    if (!a.voided) learn_chain(a.task.chain);
+  }
+}
+
+void AuctionEngine::resolve_conflict(const fleet::Task& incoming) {
+  for (auto& [id, a] : auctions_) {
+    if (a.voided || a.task.kind != fleet::TaskKind::kConvoy ||
+        !same_place(a.task.chain, incoming.chain)) {
+      continue;
+    }
+    const bool incoming_keeps = incoming.chain.back() < a.task.chain.back();
+    const std::vector<std::string> loser = incoming_keeps ? a.task.chain : incoming.chain;
+    void_chains_.push_back(loser);
+    if (incoming_keeps) {
+      if (id == incoming.task_id) {
+        a = Auction{};  // the same id: the keeper's task replaces the voided one
+        a.task = incoming;
+      } else {
+        a.voided = true;
+        a.closed = true;
+      }
+    }
+    if (loser.back() == self_ && assigned_) {
+      assigned_ = false;
+      withdrawn_ = true;
+      for (auto& [other_id, other] : auctions_) {  // free again: bid where allowed
+        if (other.closed || other.voided) continue;
+        const auto& c = other.task.chain;
+        other.bidding = std::find(c.begin(), c.end(), self_) == c.end();
+      }
+    }
+    recompute_chain();
+    return;
+  }
+}
+
 void AuctionEngine::on_task(const fleet::Task& task) {
+  for (const auto& v : void_chains_) {
+    if (starts_with(task.chain, v)) return;  // a voided claim, or built on one
+  }
+  if (task.kind == fleet::TaskKind::kConvoy) resolve_conflict(task);
+  for (const auto& v : void_chains_) {
+    if (starts_with(task.chain, v)) return;
+  }
   learn_chain(task.chain);
   max_task_id_ = std::max(max_task_id_, task.task_id);
   if (!route_ && !task.points.empty()) route_ = task;
@@ -62,8 +125,10 @@ std::optional<std::string> AuctionEngine::follower() const {
 
 AuctionEngine::Step AuctionEngine::tick(double now_s, const Pose& pose) {
   Step step;
+  step.withdrawn = withdrawn_;
+  withdrawn_ = false;
   for (auto& [id, a] : auctions_) {
-    if (a.closed) continue;
+    if (a.closed || a.voided) continue;
     const double close_s = a.task.posted_s + params_.bid_window_s;
     if (now_s < close_s) {
       if (now_s - a.last_send_s < params_.rebid_period_s) continue;

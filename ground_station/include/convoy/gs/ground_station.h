@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "convoy/agent/agent.h"
 #include "convoy/dds/dds_fleet_port.h"
 #include "convoy/dds/vehicle_bus.h"
 #include "convoy/fleet/messages.h"
@@ -19,8 +20,11 @@ class GroundStation {
   /// Sim time now; waits up to timeout_s of wall time for the first clock sample and throws
   /// std::runtime_error when none comes (no sim server on this domain).
   double now_s(double timeout_s = 10.0);
-  /// Takes every fleet sample waiting, waiting up to timeout_s of wall time for one.
+  /// Takes every fleet sample waiting, waiting up to timeout_s of wall time for one. Samples
+  /// that fail the agents' sanitising (NaN, inf, out of range, bad names) are dropped and
+  /// counted, never shown, logged or reported.
   std::vector<fleet::FleetMessage> poll(double timeout_s);
+  const agent::RejectCounters& rejected() const { return rejected_; }
   void publish(const fleet::FleetMessage& message) { port_.publish(message); }
   /// Waits (wall time) until every matched reader acknowledged what was published, or timeout.
   void flush(double timeout_s);
@@ -35,6 +39,7 @@ class GroundStation {
   std::unique_ptr<dds::DdsFleetPort> port_ptr_;
   dds::DdsFleetPort& port_;
   std::unique_ptr<dds::ClockReader> clock_;
+  agent::RejectCounters rejected_;
 };
 
 }  // namespace convoy::gs

@@ -17,6 +17,11 @@
 // last one closed, so a late vehicle joins at the tail. A vehicle declared lost (its
 // participant gone, or silent) is taken out of the chain for good: the one behind it then
 // follows the one ahead (target_of), and a chain that loses its leader is led by the next.
+//
+// A lossy radio can still leave two vehicles each sure it won the same place (each missed the
+// other's lower bid). Both then post a task for the next place with the same chain ahead of
+// them; everyone who hears both keeps the claim of the alphabetically first issuer and voids
+// the other, and the voided claimant withdraws (Step::withdrawn) and bids again.
 
 #include <cstdint>
 #include <map>
@@ -54,6 +59,7 @@ class AuctionEngine {
   struct Step {
     std::vector<fleet::FleetMessage> to_send;
     std::optional<Assignment> won;
+    bool withdrawn = false;  ///< this vehicle's claim was voided: it is free again
   };
   /// Sends (re)bids and re-posts, closes auctions whose window ended, and posts the next
   /// convoy task when this vehicle wins.
@@ -82,8 +88,12 @@ class AuctionEngine {
     std::optional<double> my_cost;
     double last_send_s = -1e9;
     bool closed = false;
+    bool voided = false;  ///< a conflicting claim won: no winner, chain ignored
   };
   void learn_chain(const std::vector<std::string>& chain);
+  /// Two claims of the same place: keeps the first issuer by name, voids the other.
+  void resolve_conflict(const fleet::Task& incoming);
+  void recompute_chain();
   void reopen(double now_s, const Pose& pose, Step& step);
 
   std::string self_;
@@ -96,6 +106,8 @@ class AuctionEngine {
   std::uint32_t max_task_id_ = 0;
   double last_issued_close_s_ = -1.0;  ///< when the last task this vehicle posted closed
   std::optional<fleet::Task> route_;   ///< the route, from the tasks heard
+  bool withdrawn_ = false;             ///< reported by the next tick
+  std::vector<std::vector<std::string>> void_chains_;  ///< voided claims: chain up to claimant
 };
 
 }  // namespace convoy::auction
