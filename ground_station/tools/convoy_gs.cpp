@@ -303,8 +303,7 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
   StatusArgs sa;
   LogArgs la;
   ReportArgs ra;
-  auto* task = app.add_subcommand("task", "post a task to the fleet");
-  task->require_subcommand(1);
+  auto* task = app.add_subcommand("task", "post a task to the fleet: waypoint or convoy");
   auto* wp = task->add_subcommand("waypoint", "the route to drive: its auction picks the leader");
   wp->add_option("--points", ta.points, "route \"x,y:x,y:...\" (default: the mission's circuit)");
   wp->add_option("--speed", ta.speed_mps, "leader speed, m/s")->check(CLI::Range(0.1, 2.0));
@@ -344,6 +343,12 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
   std::unique_ptr<Station> own;
   if (station_in == nullptr) own = std::make_unique<Station>(s);
   Station& station = station_in != nullptr ? *station_in : *own;
+  if (*task && !*wp && !*cv) {
+    std::fprintf(stderr, "convoy_gs: task: expected 'waypoint' or 'convoy'%s%s\n",
+                 task->remaining().empty() ? "" : ", not ",
+                 task->remaining().empty() ? "" : task->remaining().front().c_str());
+    return 2;
+  }
   if (*wp) return task_waypoint(station, s, ta);
   if (*cv) return task_convoy(station, s, ta);
   if (*st) return status(station, sa);

@@ -22,3 +22,8 @@ foreach(scenario nominal faults lossy)
   set_tests_properties(dds_convoy_${scenario} PROPERTIES LABELS "dds;integration" RUN_SERIAL TRUE
                        TIMEOUT 400 ENVIRONMENT "CONVOY_BIN=${CMAKE_BINARY_DIR}/bin")
 endforeach()
+
+# The DDS executables' command lines and bad input, without a network.
+add_test(NAME dds_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_cli.sh ${CMAKE_BINARY_DIR}/bin
+                              ${CMAKE_SOURCE_DIR})
+set_tests_properties(dds_cli PROPERTIES LABELS integration)

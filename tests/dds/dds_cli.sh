@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The DDS executables from the outside, without a network: bad options, missions, QoS files
+# and logs exit non-zero with one clear line; the console answers help and history; a log cut
+# short or corrupted is reported, not trusted.
+# Usage: dds_cli.sh BIN_DIR SOURCE_DIR
+set -euo pipefail
+bin="$1"
+src="$2"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+expect_error() {  # expect_error PATTERN CMD...: non-zero exit, one stderr line matching
+  local pattern="$1"; shift
+  if "$@" > "$tmp/out" 2> "$tmp/err"; then fail "exit 0 for: $*"; fi
+  local text
+  text="$(sed 's/\x1b\[[0-9;]*m//g' "$tmp/err" | grep -v '^\S* \S* \[' || true)"  # Fast DDS log lines aside
+  [ "$(printf '%s\n' "$text" | grep -c .)" -eq 1 ] || fail "not one line for: $* -> $text"
+  printf '%s\n' "$text" | grep -q -- "$pattern" || fail "no '$pattern' for: $* -> $text"
+}
+m="$src/missions/stress_circuit.pbtxt"
+expect_error "--name" "$bin/convoy_agent" --mission "$m"
+expect_error "'zed' is not a vehicle" "$bin/convoy_agent" --name zed --mission "$m"
+expect_error "missing.pbtxt: cannot open" "$bin/sim_server" --mission "$tmp/missing.pbtxt"
+expect_error "--warp" "$bin/sim_server" --warp 0
+expect_error "nope.xml" "$bin/convoy_agent" --name abe --mission "$m" --qos "$tmp/nope.xml"
+printf '<dds><profiles><data_writer profile_name="x"><qos><reliability><kind>NEVER</kind>' > "$tmp/bad.xml"
+printf '</reliability></qos></data_writer></profiles></dds>\n' >> "$tmp/bad.xml"
+expect_error "not valid Fast DDS XML" "$bin/sim_server" --mission "$m" --qos "$tmp/bad.xml"
+expect_error "no_such_profile" "$bin/sim_server" --mission "$m" --participant-profile no_such_profile
+expect_error "no_such_set" "$bin/sim_server" --mission "$m" --qos-set no_such_set
+expect_error "cannot open" "$bin/convoy_gs" report "$tmp/missing.log"
+printf 'not a log at all' > "$tmp/junk.log"
+expect_error "log:" "$bin/convoy_gs" report "$tmp/junk.log"
+expect_error "fly" "$bin/convoy_gs" task fly
+expect_error "expected .waypoint. or .convoy." "$bin/convoy_gs" task
+
+# The console: help, history, quit, without touching the network.
+out="$(printf 'help\nhistory\nquit\n' | "$bin/convoy_gs" console 2>&1)"
+grep -q "task" <<<"$out" || fail "console help does not list the commands"
+grep -q "1  help" <<<"$out" || fail "console history does not list what was typed"
+echo "dds_cli: ok"
