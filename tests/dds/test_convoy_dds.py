@@ -11,7 +11,8 @@ processes on this machine (loopback and shared memory only, domains of their own
   lossy    every process in a network namespace of the test's own, where nftables drops
            LOSS_PERCENT % of the fleet domain's UDP packets at random (discovery and data) and
            none of the vehicle bus's; with the lossy_radio QoS set the convoy still forms, has
-           no collision and keeps PTIC(all) within LOSSY_TOLERANCE of convoy_bench's.
+           no collision and the followers are in range LOSSY_IN_RANGE of the time by their own
+           statuses.
 
 Every process is stopped at the end (SIGINT, then SIGKILL) and shared memory left by killed
 processes is removed; the test fails if any of its processes or /dev/shm files outlive it.
@@ -28,11 +29,13 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "scripts"))
 import convoy_fleet  # noqa: E402
 
-WARP = 20.0
+# A sanitizer build runs every process 2-3x slower: ctest scales the warps down for it.
+WARP_SCALE = float(os.environ.get("CONVOY_TEST_WARP_SCALE", "1"))
+WARP = 20.0 * WARP_SCALE
 PTIC_TOLERANCE = 0.10  # |PTIC(all) over DDS - PTIC(all) of convoy_bench|, one lap
 LOSS_PERCENT = 20
-LOSSY_TOLERANCE = 0.25  # 20 % loss: PTIC(all) measured 0.56-0.68 against 0.69
-LOSSY_WARP = 10.0
+LOSSY_IN_RANGE = 0.5  # followers' own in-range share; measured 0.64-0.65 (0.75 without loss)
+LOSSY_WARP = 10.0 * WARP_SCALE
 FAILURES = []
 
 
@@ -222,11 +225,16 @@ table inet convoy {
     print("DDS run, %d %% fleet loss: PTIC(all) %.3f  I_s %.3f  I_t %.3f  collisions %d  chain %s"
           % (LOSS_PERCENT, dds["all"]["ptic"], dds["all"]["I_s"], dds["all"]["I_t"],
              dds["collisions"], " > ".join(dds["chain"])))
+    print("convoy_bench without loss: PTIC(all) %.3f (a lost bid can change the order, and the "
+          "metric's all-at-once PTIC then varies from run to run)" % bench["all"]["ptic"])
     check(dds["convoy_formed"], "the convoy formed by auction over the lossy fleet network")
     check(dds["collisions"] == 0, "no collision")
-    check(abs(dds["all"]["ptic"] - bench["all"]["ptic"]) <= LOSSY_TOLERANCE,
-          "PTIC(all) %.3f within %.2f of convoy_bench's %.3f"
-          % (dds["all"]["ptic"], LOSSY_TOLERANCE, bench["all"]["ptic"]))
+    # Convoying, by the followers' own account (their statuses: |r_e| <= 4 m on their trail).
+    followers = [s for s in convoy_fleet.dump_records(log_path, "status")
+                 if s.get("role") == "follower"]
+    share = sum(1 for s in followers if s.get("in_range")) / max(1, len(followers))
+    check(share >= LOSSY_IN_RANGE, "followers in range %.0f %% of their status reports (floor "
+          "%.0f %%)" % (100 * share, 100 * LOSSY_IN_RANGE))
 
 
 def main():
