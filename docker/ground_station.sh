@@ -9,9 +9,10 @@ mkdir -p "$out"
 convoy_gs --mission "$mission" log --out "$out/fleet.log" --until-complete &
 log_pid=$!
 # Containers discover each other by multicast on the bridge, which takes a moment after the
-# clock starts: the task waits for sim second 30 (3 s at warp 10) so that every vehicle hears
-# every bid (a vehicle that misses the best bid leads a worse convoy). The hulls hold still.
-convoy_gs --mission "$mission" task waypoint --at-s "${CONVOY_TASK_AT_S:-30}" \
+# clock starts: the task waits until every vehicle of the mission hears all the others (a
+# vehicle that misses the best bid leads a worse convoy), and at least for sim second
+# CONVOY_TASK_AT_S. The hulls hold still until then.
+convoy_gs --mission "$mission" task waypoint --at-s "${CONVOY_TASK_AT_S:-1}" \
   ${CONVOY_LAPS:+--laps "$CONVOY_LAPS"} || true
 wait "$log_pid"
 convoy_gs report "$out/fleet.log" --json > "$out/report.json"

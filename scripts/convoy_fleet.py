@@ -173,16 +173,19 @@ class Fleet:
 
 
 def run_convoy(fleet, log_path, laps=None, start_vehicles=None, hold_s=1.0, task_at_s=1.0):
-    """Starts the sim server, the agents and a logging ground station, posts the waypoint task,
-    and returns once the task is taken (the logger runs on until the route is complete)."""
+    """Starts the sim server, the agents and a logging ground station, posts the waypoint task
+    once every started vehicle hears all the others (and not before sim second task_at_s), and
+    returns once the task is taken (the logger runs on until the route is complete)."""
     # Agents and the logger first: they wait for the sim clock, so the run starts at t = 0
     # with everyone listening, as convoy_bench does.
-    for v in (start_vehicles if start_vehicles is not None else fleet.vehicles):
+    started = start_vehicles if start_vehicles is not None else fleet.vehicles
+    for v in started:
         fleet.start_agent(v)
     fleet.start_gs("gs_log", "log", "--out", log_path, "--until-complete")
     time.sleep(hold_s)
     fleet.start_sim()
-    args = ["task", "waypoint", "--at-s", str(task_at_s)]  # 1 s: the mission's, as convoy_bench
+    # Sim second 1 is the mission's, as convoy_bench; the wait for discovery may make it later.
+    args = ["task", "waypoint", "--at-s", str(task_at_s), "--wait-vehicles", str(len(started))]
     if laps:
         args += ["--laps", str(laps)]
     code, text = fleet.gs(*args)

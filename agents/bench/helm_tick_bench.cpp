@@ -1,6 +1,7 @@
 // One helm tick with four behaviours that all produce objectives: waypoint, ConvoyPD follower
 // (with a queued trail), collision avoidance with four contacts in range, and the operating
-// region in recover mode with the vehicle outside. Goal: <= 200 us per tick.
+// region in recover mode with the vehicle outside; avoidance with the straight-line CPA and
+// with the turn model. Goal: <= 200 us per tick.
 
 #include <benchmark/benchmark.h>
 
@@ -17,6 +18,7 @@ namespace {
 
 using namespace convoy;
 
+// state.range(0): collision avoidance's turn rate, deg/s (0: straight-line CPA).
 void BM_HelmTickFourBehaviours(benchmark::State& state) {
   helm::Helm h;
   behaviours::WaypointParams wp;
@@ -35,8 +37,9 @@ void BM_HelmTickFourBehaviours(benchmark::State& state) {
     p.speed_mps = 1.2;
     pd->receive_point(p);
   }
-  h.add(std::make_unique<behaviours::BhvCollisionAvoidance>(
-      "collision_avoidance", behaviours::CollisionAvoidanceParams{}));
+  behaviours::CollisionAvoidanceParams avoid;
+  avoid.turn_rate_degps = static_cast<double>(state.range(0));
+  h.add(std::make_unique<behaviours::BhvCollisionAvoidance>("collision_avoidance", avoid));
   behaviours::OpRegionParams region;
   region.polygon = {{10.0, 10.0}, {50.0, 10.0}, {50.0, 50.0}, {10.0, 50.0}};
   region.mode = behaviours::OpRegionMode::kRecover;
@@ -58,7 +61,7 @@ void BM_HelmTickFourBehaviours(benchmark::State& state) {
   }
   state.counters["objectives"] = objectives;
 }
-BENCHMARK(BM_HelmTickFourBehaviours)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HelmTickFourBehaviours)->Arg(0)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -149,6 +149,7 @@ bool from_record(const pb::FleetRecord& r, fleet::FleetMessage& out) {
       s.in_range = p.in_range();
       s.behaviours = p.behaviours();
       s.stamp_s = p.stamp_s();
+      s.peers_heard = p.peers_heard();
       out = s;
       return true;
     }

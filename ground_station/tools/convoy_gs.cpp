@@ -12,6 +12,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,6 +43,8 @@ struct Settings {
 
 struct TaskArgs {
   double at_s = -1.0;
+  int wait_vehicles = -1;  ///< -1: every vehicle of the mission; 0: do not wait
+  double wait_timeout_s = 60.0;
   std::string points;
   double speed_mps = -1.0;
   int laps = 0;
@@ -85,6 +88,37 @@ convoy::mission::MissionConfig mission_of(const Settings& s) {
   if (s.policy == "pd") o.policy = convoy::behaviours::Policy::kPd;
   if (s.policy == "pd_psc") o.policy = convoy::behaviours::Policy::kPdPsc;
   return convoy::runner::apply_options(convoy::mission::load_mission(s.mission_path), o);
+}
+
+// Waits (wall time, up to timeout_s) until `count` vehicles report a status in which each hears
+// the node reports of all the others: an auction posted earlier would close before a vehicle
+// still being discovered could bid. Returns false on timeout or shutdown, after one line on
+// stderr naming who was ready.
+bool wait_for_fleet(GroundStation& gs, int count, double timeout_s) {
+  std::map<std::string, int> heard;  // vehicle -> peers it hears, from its latest status
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::milliseconds(static_cast<long>(timeout_s * 1000.0));
+  auto ready = [&] {
+    int n = 0;
+    for (const auto& [name, peers] : heard) n += peers >= count - 1 ? 1 : 0;
+    return n;
+  };
+  while (!convoy::shutdown_requested() && std::chrono::steady_clock::now() < until) {
+    for (const auto& msg : gs.poll(0.05)) {
+      if (const auto* st = std::get_if<convoy::fleet::ConvoyStatus>(&msg)) {
+        heard[st->vehicle] = st->peers_heard;
+      }
+    }
+    if (ready() >= count) return true;
+  }
+  std::string who;
+  for (const auto& [name, peers] : heard) {
+    who += (who.empty() ? "" : ", ") + name + " hears " + std::to_string(peers);
+  }
+  std::fprintf(stderr,
+               "convoy_gs: task: %d of %d vehicles ready after %.0f s (%s); posting anyway\n",
+               ready(), count, timeout_s, who.empty() ? "none reporting" : who.c_str());
+  return false;
 }
 
 // Posts a task and re-posts it every rebid period until its bid window closes (the auction's
@@ -131,6 +165,8 @@ int post_task(Station& station, const Settings& s, convoy::fleet::Task task, dou
 
 int task_waypoint(Station& station, const Settings& s, const TaskArgs& a) {
   const auto m = mission_of(s);
+  const int wait = a.wait_vehicles >= 0 ? a.wait_vehicles : static_cast<int>(m.vehicles.size());
+  if (wait > 0) wait_for_fleet(station.get(), wait, a.wait_timeout_s);
   convoy::fleet::Task t;
   t.task_id = 1;
   t.kind = convoy::fleet::TaskKind::kWaypoint;
@@ -309,6 +345,14 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
   wp->add_option("--speed", ta.speed_mps, "leader speed, m/s")->check(CLI::Range(0.1, 2.0));
   wp->add_option("--laps", ta.laps, "laps of the route")->check(CLI::Range(1, 100));
   wp->add_option("--at-s", ta.at_s, "post at this sim time (waits for it; default: now)");
+  wp->add_option("--wait-vehicles", ta.wait_vehicles,
+                 "first wait until this many vehicles hear each other (default: the mission's "
+                 "vehicles; 0: no wait)")
+      ->check(CLI::Range(0, 1000));
+  wp->add_option("--wait-timeout-s", ta.wait_timeout_s,
+                 "give up waiting after this many wall seconds and post anyway")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
   auto* cv = task->add_subcommand("convoy", "open the convoy to free vehicles behind a vehicle");
   cv->add_option("--target", ta.target, "vehicle to follow (default: the convoy's tail)");
   auto* st = app.add_subcommand("status", "live table of every vehicle's convoy state");

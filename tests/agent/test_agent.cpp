@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <memory>
 
 #include <array>
@@ -89,6 +90,9 @@ TEST(Sanitize, BadSamplesAreDroppedAndCountedByReason) {
   EXPECT_FALSE(sanitize(s, c));
   s.rank = 1;
   s.target = "x y";
+  EXPECT_FALSE(sanitize(s, c));
+  s.target = "cal";
+  s.peers_heard = -3;
   EXPECT_FALSE(sanitize(s, c));
 }
 
@@ -227,6 +231,25 @@ TEST(Agent, ALostSignalFromTheNetworkActsAtOnce) {
   // b's reports no longer count: it stays out of the chain.
   trio.run(2.0, {true, true, true});
   EXPECT_EQ(trio.agents[2]->auction().chain(), (std::vector<std::string>{"a", "c"}));
+}
+
+TEST(Agent, StatusCountsThePeersItHears) {
+  Trio trio;
+  fleet::FleetPort& gs = trio.bus.connect("watcher");
+  trio.run(2.0, {true, true, true});
+  std::map<std::string, int> heard;
+  for (const auto& m : gs.take_inbox()) {
+    if (const auto* st = std::get_if<fleet::ConvoyStatus>(&m)) heard[st->vehicle] = st->peers_heard;
+  }
+  EXPECT_EQ(heard, (std::map<std::string, int>{{"a", 2}, {"b", 2}, {"c", 2}}));
+  // c falls silent: after the contact timeout the others hear one peer each.
+  trio.run(20.0, {true, true, false});
+  heard.clear();
+  for (const auto& m : gs.take_inbox()) {
+    if (const auto* st = std::get_if<fleet::ConvoyStatus>(&m)) heard[st->vehicle] = st->peers_heard;
+  }
+  EXPECT_EQ(heard["a"], 1);
+  EXPECT_EQ(heard["b"], 1);
 }
 
 TEST(AgentParams, BadNameThrowsWithTheQuotedValue) {

@@ -203,10 +203,9 @@ table inet convoy {
                                    qos_set="lossy_radio", wrapper=["ip", "netns", "exec", ns])
         log_path = os.path.join(out, "fleet.log")
         try:
-            # Discovery over the lossy fleet takes a few seconds: the task waits for it (the
-            # vehicles hold still until then, so the run is the same as from t = 1 s).
-            print(convoy_fleet.run_convoy(fleet, log_path, laps=1, hold_s=2.0, task_at_s=40.0),
-                  flush=True)
+            # Discovery over the lossy fleet takes a few seconds: the task waits until every
+            # vehicle hears the others (the hulls hold still until then).
+            print(convoy_fleet.run_convoy(fleet, log_path, laps=1, hold_s=2.0), flush=True)
             fleet.wait("gs_log", timeout=600)
         finally:
             fleet.stop()

@@ -73,6 +73,7 @@ TEST(DdsFleetPort, EveryKindArrivesIntactAndOwnSamplesStayHome) {
   st.rank = 2;
   st.in_range = true;
   st.stamp_s = 14.0;
+  st.peers_heard = 4;
   a.publish(st);
   a.publish(fleet::GroundCommand{fleet::GroundCommandKind::kHalt, 15.0});
 
@@ -106,6 +107,7 @@ TEST(DdsFleetPort, EveryKindArrivesIntactAndOwnSamplesStayHome) {
     } else if (const auto* s = std::get_if<fleet::ConvoyStatus>(&m)) {
       EXPECT_TRUE(s->in_range);
       EXPECT_EQ(s->target, "cal");
+      EXPECT_EQ(s->peers_heard, 4);
       ++seen;
     } else if (const auto* g = std::get_if<fleet::GroundCommand>(&m)) {
       EXPECT_EQ(g->kind, fleet::GroundCommandKind::kHalt);

@@ -421,5 +421,72 @@ TEST(BhvCollisionAvoidance, CommittedTimeTellsOpeningFromParallel) {
   EXPECT_FLOAT_EQ(scene.grid.at(0, 10), 0.0f);
 }
 
+// Ownship turning the short way from `heading_deg` to `course_deg` at `rate_degps` (on the
+// arc), then straight; the contact straight. Minimum range over [0, horizon], sampled finely.
+double sampled_turning_cpa(double heading_deg, double course_deg, double speed_mps,
+                           double rate_degps, const Track& contact, double horizon_s) {
+  const double delta = wrap_deg_180(course_deg - heading_deg);
+  const double turn_s = std::abs(delta) / rate_degps;
+  double x = 0.0, y = 0.0, best = kInf;
+  const double dt = 0.001;
+  for (double t = 0.0; t <= horizon_s + 1e-9; t += dt) {
+    const double cx =
+        contact.x_m + contact.speed_mps * std::sin(deg_to_rad(contact.course_deg)) * t;
+    const double cy =
+        contact.y_m + contact.speed_mps * std::cos(deg_to_rad(contact.course_deg)) * t;
+    best = std::min(best, std::hypot(cx - x, cy - y));
+    const double h = heading_deg + (t < turn_s ? delta * t / turn_s : delta);
+    x += speed_mps * std::sin(deg_to_rad(h)) * dt;
+    y += speed_mps * std::cos(deg_to_rad(h)) * dt;
+  }
+  return best;
+}
+
+TEST(BhvCollisionAvoidance, TurnRateModelsTheTurnToEachCourse) {
+  CollisionAvoidanceParams p;
+  p.turn_rate_degps = 20.0;
+  p.horizon_s = 20.0;
+  auto bhv = make(p);
+  Scene scene;
+  scene.ctx.nav.heading_deg = 30.0;
+  scene.contacts = {contact("a", 6.0, 9.0, 200.0, 0.9)};
+  ASSERT_TRUE(scene.tick(bhv).has_objective);
+  const Track other{6.0, 9.0, 200.0, 0.9};
+  int compared = 0;
+  for (int c = 0; c < helm::kCourseCount; c += 7) {
+    for (int s : {3, 10, 17}) {
+      const double cpa =
+          sampled_turning_cpa(30.0, helm::course_of(c), helm::speed_of(s), 20.0, other, 20.0);
+      // The chord stands in for the arc: within 0.3 m of the sampled arc at these speeds.
+      const double expected = std::clamp(100.0 * (cpa - 4.0) / 4.0, 0.0, 100.0);
+      EXPECT_NEAR(scene.grid.at(c, s), expected, 100.0 * 0.3 / 4.0)
+          << "course " << c << " speed " << s;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
+  // The course straight ahead needs no turn: the straight-line CPA exactly.
+  const double ahead = cpa_distance_m(Track{0.0, 0.0, 30.0, 1.0}, other, 20.0);
+  EXPECT_NEAR(scene.grid.at(30, 10), std::clamp(100.0 * (ahead - 4.0) / 4.0, 0.0, 100.0), 1e-3);
+}
+
+TEST(BhvCollisionAvoidance, TurnRateMakesTheTurnAcrossTheBowDangerous) {
+  // Nearly head-on, the contact 14 m out fine on the starboard bow. In a straight line a hard
+  // port turn to 300 passes 8.4 m clear; but turning there at 10 deg/s swings the bow across
+  // the contact's track first (1.6 m). The starboard turn to 110 stays clear either way.
+  CollisionAvoidanceParams p;
+  p.turn_rate_degps = 10.0;
+  Scene scene;
+  scene.ctx.nav.heading_deg = 20.0;
+  scene.contacts = {contact("a", 2.0, 14.0, 210.0, 0.8)};
+  auto straight = make();
+  ASSERT_TRUE(scene.tick(straight).has_objective);
+  EXPECT_FLOAT_EQ(scene.grid.at(300, 13), 100.0f);
+  auto turning = make(p);
+  ASSERT_TRUE(scene.tick(turning).has_objective);
+  EXPECT_FLOAT_EQ(scene.grid.at(300, 13), 0.0f);
+  EXPECT_GT(scene.grid.at(110, 13), 80.0f);  // 7.5 m
+}
+
 }  // namespace
 }  // namespace convoy::behaviours

@@ -87,6 +87,7 @@ TEST(IdlRoundTrip, NeighbourErrorNodeReportAndStatus) {
   s.range_error_m(0.5);
   s.in_range(true);
   s.behaviours("waypoint:idle,convoy_pd:running");
+  s.peers_heard(4);
   round_trip<convoy_idl::ConvoyStatusPubSubType>(s, "convoy_idl::ConvoyStatus");
 
   using K = convoy_idl::NodeReportPubSubType;

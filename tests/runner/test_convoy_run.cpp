@@ -52,6 +52,18 @@ TEST(ConvoyRun, SmallMissionFormsByAuctionAndConvoys) {
   EXPECT_LT(r.sim_seconds, 600.0);  // ended when the leader finished, not at the hard stop
 }
 
+TEST(ConvoyRun, AVehicleComingOnlineLateJoinsAtTheTail) {
+  mission::MissionConfig m = small_mission();
+  m.vehicles[0].start_s = 40.0;  // abe would lead from the start; offline, it misses every auction
+  RunOptions o;
+  o.policy = behaviours::Policy::kPd;
+  const RunResult r = run_convoy(m, o);
+  EXPECT_TRUE(r.convoy_formed);
+  ASSERT_EQ(r.chain.size(), 3u);
+  EXPECT_EQ(r.chain.back(), "abe");
+  EXPECT_EQ(r.metrics.collisions, 0);
+}
+
 TEST(ConvoyRun, SameSeedGivesIdenticalResults) {
   RunOptions o;
   o.policy = behaviours::Policy::kPdPsc;

@@ -121,8 +121,9 @@ bool sanitize(const fleet::FleetMessage& message, RejectCounters& counters) {
                        m.desired_heading_deg, m.stamp_s})) {
         return r(c.non_finite);
       }
-      if (m.rank < 0 || m.rank > 1000 || m.queue_length < 0 || m.behaviours.size() > 1000 ||
-          m.role.size() > 16 || !coordinate_ok(m.range_error_m)) {
+      if (m.rank < 0 || m.rank > 1000 || m.queue_length < 0 || m.peers_heard < 0 ||
+          m.peers_heard > 100000 || m.behaviours.size() > 1000 || m.role.size() > 16 ||
+          !coordinate_ok(m.range_error_m)) {
         return r(c.out_of_range);
       }
       return true;
@@ -294,6 +295,7 @@ void Agent::publish_periodic(double now_s, const NavInput& nav) {
     s.in_range = role_ == Role::kFollower && f.valid && std::abs(f.range_error_m) <= 4.0;
     s.behaviours = behaviour_states();
     s.stamp_s = now_s;
+    s.peers_heard = static_cast<int>(contacts_.size());
     fleet_.publish(s);
   }
 }

@@ -133,6 +133,7 @@ void CollisionAvoidanceParams::validate(const std::string& p) const {
   }
   require_positive(p + ".horizon_s", horizon_s);
   require_non_negative(p + ".committed_time_s", committed_time_s);
+  require_in_range(p + ".turn_rate_degps", turn_rate_degps, 0.0, 360.0);
   if (committed_time_s > horizon_s) {
     fail_config(p + ".committed_time_s", committed_time_s, "must be <= horizon_s");
   }

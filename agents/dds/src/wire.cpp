@@ -125,6 +125,7 @@ convoy_idl::ConvoyStatus to_wire(const fleet::ConvoyStatus& m) {
   w.in_range(m.in_range);
   w.behaviours(m.behaviours);
   w.stamp_s(m.stamp_s);
+  w.peers_heard(m.peers_heard);
   return w;
 }
 
@@ -142,6 +143,7 @@ fleet::ConvoyStatus from_wire(const convoy_idl::ConvoyStatus& w) {
   m.in_range = w.in_range();
   m.behaviours = w.behaviours();
   m.stamp_s = w.stamp_s();
+  m.peers_heard = w.peers_heard();
   return m;
 }
 

@@ -49,6 +49,7 @@ void validate_vehicles(const std::vector<VehicleStart>& vehicles) {
     if (v.heading_deg < 0.0 || v.heading_deg >= 360.0) {
       fail_config(k + ".heading_deg", v.heading_deg, "must be in [0, 360)");
     }
+    require_in_range(k + ".start_s", v.start_s, 0.0, 1e6);
   }
 }
 

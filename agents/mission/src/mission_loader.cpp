@@ -243,6 +243,7 @@ void read_collision_avoidance(const pb::CollisionAvoidance& in,
   if (in.has_contact_timeout_s()) out.contact_timeout_s = in.contact_timeout_s();
   if (in.has_priority()) out.priority = in.priority();
   if (in.has_committed_time_s()) out.committed_time_s = in.committed_time_s();
+  if (in.has_turn_rate_degps()) out.turn_rate_degps = in.turn_rate_degps();
 }
 
 void read_environment(const pb::Environment& in, hull::EnvironmentParams& out) {
@@ -312,6 +313,7 @@ class MissionReader {
       if (v.has_x_m()) start.x_m = v.x_m();
       if (v.has_y_m()) start.y_m = v.y_m();
       if (v.has_heading_deg()) start.heading_deg = v.heading_deg();
+      if (v.has_start_s()) start.start_s = v.start_s();
       cfg.vehicles.push_back(start);
     }
 

@@ -98,12 +98,14 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
   hull::HullFleet hulls(hull::HeronParams{}, m.environment, hull::IntegratorParams{});
   fleet::MemoryBus bus(m.comms, m.seed);
   std::vector<std::unique_ptr<agent::Agent>> agents;
+  std::vector<fleet::FleetPort*> ports;
   for (const auto& v : m.vehicles) {
     const std::size_t index = hulls.add_hull(v.x_m, v.y_m, v.heading_deg);
     fleet::FleetPort& port = bus.connect(v.name, [&hulls, index] {
       const hull::HullState& s = hulls.state(index);
       return std::optional<std::pair<double, double>>({s.x_m, s.y_m});
     });
+    ports.push_back(&port);
     agents.push_back(std::make_unique<agent::Agent>(agent_params_for(m, v.name), port));
   }
   fleet::FleetPort& gs = bus.connect("gs");
@@ -139,6 +141,10 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
       bus.advance_to(t);
       gs.take_inbox();
       for (std::size_t i = 0; i < agents.size(); ++i) {
+        if (t < m.vehicles[i].start_s) {  // not online yet: hears nothing, says nothing
+          ports[i]->take_inbox();
+          continue;
+        }
         const hull::HullKinematics k = hulls.kinematics(i);
         const hull::HullState& s = hulls.state(i);
         const agent::NavInput nav{

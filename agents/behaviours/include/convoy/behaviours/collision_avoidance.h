@@ -41,7 +41,8 @@ double cpa_distance_m(const Track& own, const Track& contact, double horizon_s);
 ///   completed it stays tracked but contributes nothing (its weight would be 0);
 /// - utility of a cell = min over active contacts of u(cpa), u = 0 at cpa <= min_util_cpa_m,
 ///   100 at cpa >= max_util_cpa_m, linear between; CPA over [0, horizon_s] with ownship
-///   leaving its current position at the cell's course and speed;
+///   leaving its current position at the cell's speed and course (reached at once, or with
+///   turn_rate_degps > 0 after turning the short way from ctx.nav.heading_deg at that rate);
 /// - weight = priority * clamp((outer - r) / (outer - inner), 0, 1), r the range of the
 ///   closest active contact (full weight at or inside inner_range_m);
 /// - has_objective only when the weight is > 0. Non-finite own position: no objective.
@@ -84,7 +85,7 @@ class BhvCollisionAvoidance : public helm::Behaviour {
     bool seen;  ///< refreshed this tick
   };
 
-  void fill_utility(helm::UtilityGrid& grid) const;
+  void fill_utility(helm::UtilityGrid& grid, double heading_deg) const;
 
   CollisionAvoidanceParams params_;
   std::vector<Active> active_;

@@ -107,6 +107,11 @@ struct CollisionAvoidanceParams {
   /// committed_time_s ahead is used instead: with a contact close by, that is what tells an
   /// opening course from a parallel one. Closing courses always use their true CPA.
   double committed_time_s = 0.0;
+  /// Own turn rate for the CPA of a course: ownship reaches the cell's course by turning the
+  /// short way at this rate (moving along the turn's chord meanwhile), then runs straight.
+  /// A course that would sweep the bow across a contact on the way is then seen as the danger
+  /// it is. 0: ownship takes the cell's course at once (MOOS-IvP's straight-line CPA).
+  double turn_rate_degps = 0.0;
   double contact_timeout_s = 5.0;  ///< contacts with older reports are ignored
   double priority = 200.0;
   void validate(const std::string& prefix = "collision_avoidance") const;

@@ -84,6 +84,7 @@ struct ConvoyStatus {
   bool in_range = false;
   std::string behaviours;  ///< "name:state,..." of the helm's behaviours
   double stamp_s = 0.0;
+  int peers_heard = 0;  ///< other vehicles whose node reports this one hears (fleet readiness)
 };
 
 enum class GroundCommandKind { kHalt, kResume, kReturn };

@@ -19,6 +19,7 @@ struct VehicleStart {
   double x_m = 0.0;
   double y_m = 0.0;
   double heading_deg = 0.0;
+  double start_s = 0.0;  ///< the agent comes online at this sim time (single-process runs)
 };
 
 struct MissionConfig {
