@@ -232,6 +232,45 @@ TEST(ConvoyMetrics, TwoLapsOfTheCircuitDoNotJumpToTheFirstLap) {
   EXPECT_EQ(m.all_ptic, 1.0);
 }
 
+TEST(ConvoyMetrics, DrivingBackBesideTheLeadInIsNotReversingAlongIt) {
+  // The leader drives a lead-in west along y = 0 from x = 0 to -30, turns through a
+  // half-circle of radius 3 m and comes back east along y = -6. Its follower, 7 m of arc
+  // behind throughout, cuts over out of the turn to run 1.5 m from the lead-in (4.5 m from
+  // the return leg): projected by position alone it would slide back along the lead-in and
+  // lag by more each sample.
+  const double kPi = std::acos(-1.0);
+  const double r = 3.0;
+  const auto leader_at = [&](double s) {
+    if (s <= 30.0) return TrackSample{0.0, -s, 0.0, 270.0, 1.0};  // s < 0: east of the start
+    const double arc = s - 30.0;
+    if (arc <= r * kPi) {
+      const double a = arc / r;  // turning left, from west through south to east
+      return TrackSample{0.0, -30.0 - r * std::sin(a), -r + r * std::cos(a),
+                         270.0 - a * 180.0 / kPi, 1.0};
+    }
+    return TrackSample{0.0, -30.0 + (arc - r * kPi), -2.0 * r, 90.0, 1.0};
+  };
+  const int n = 800;  // 80 m at 0.1 m a sample
+  const VehicleTrack leader = make_track("lead", n, 0.1, [&](int i) { return leader_at(0.1 * i); });
+  const VehicleTrack follower = make_track("f1", n, 0.1, [&](int i) {
+    TrackSample p = leader_at(0.1 * i - 7.0);
+    if (p.heading_deg == 90.0) {
+      p.y_m = std::min(-1.5, p.y_m + (p.x_m + 30.0));  // north-east, then beside the lead-in
+      if (p.y_m < -1.5) p.heading_deg = 45.0;
+    }
+    return p;
+  });
+  const ConvoyMetrics m = compute_convoy_metrics({leader, follower}, {});
+  // It keeps its arc on the return leg: off by no more than the cut's few metres.
+  EXPECT_LT(m.followers[0].max_abs_range_error_m, 4.0);
+  EXPECT_EQ(m.followers[0].ptic, 1.0);
+  // Without the heading gate the projection slides back along the lead-in.
+  MetricsParams ungated;
+  ungated.heading_gate_speed_mps = 1e9;
+  EXPECT_GT(compute_convoy_metrics({leader, follower}, ungated).followers[0].max_abs_range_error_m,
+            10.0);
+}
+
 TEST(ConvoyMetrics, FollowerFarOffTheTrailIsNotInRange) {
   // Both sit at the right arc; follower 1 is 20 m abeam of the trail, follower 2 5 m.
   const std::vector<VehicleTrack> convoy = {east_track("lead", 40, [](int i) { return i; }),

@@ -97,6 +97,27 @@ TEST(LeaderTrail, WindowIgnoresACloserLegOutsideIt) {
   EXPECT_NEAR(global.cross_track_m, 0.8, 1e-12);
 }
 
+TEST(LeaderTrail, HeadingKeepsTheLegDrivenTheSameWay) {
+  // A hairpin east along y = 0 to x = 20, north 2 m, back west along y = 2. A vehicle at
+  // (15, 0.8) heading west is nearer the eastbound leg; with its heading it projects onto the
+  // westbound one it drives along (arc 20 + 2 + 5), as long as the window holds that leg.
+  LeaderTrail trail = straight_trail(20);
+  trail.extend(20.0, 2.0, 1.0);
+  for (int x = 19; x >= 0; --x) trail.extend(x, 2.0, 1.0);
+  TrailProjection previous = trail.project_global(20.5, 1.0);
+  EXPECT_DOUBLE_EQ(previous.arc_m, 21.0);
+  const TrailProjection plain = trail.project_near(15.0, 0.8, previous, 20.0, 20.0);
+  EXPECT_DOUBLE_EQ(plain.arc_m, 15.0);
+  const TrailProjection west = trail.project_near(15.0, 0.8, previous, 20.0, 20.0, 270.0);
+  EXPECT_DOUBLE_EQ(west.arc_m, 27.0);
+  EXPECT_NEAR(west.cross_track_m, 1.2, 1e-12);
+  // Heading east it keeps the eastbound leg.
+  EXPECT_DOUBLE_EQ(trail.project_near(15.0, 0.8, previous, 20.0, 20.0, 90.0).arc_m, 15.0);
+  // No leg of the window within 90 deg of the heading: the plain nearest point.
+  const TrailProjection early = trail.project_global(10.0, -0.5);
+  EXPECT_DOUBLE_EQ(trail.project_near(15.0, 0.8, early, 5.0, 5.0, 270.0).arc_m, 15.0);
+}
+
 TEST(LeaderTrail, OverlappingLapsKeepTheCurrentLap) {
   // A 10 m square run twice: every point of lap 2 lies on lap 1 as well.
   LeaderTrail trail(0.0, 0.0, 90.0, 1.0);

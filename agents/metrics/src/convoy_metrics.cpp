@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -98,6 +99,7 @@ void MetricsParams::validate(const std::string& p) const {
   require_non_negative(p + ".in_range_tolerance_m", in_range_tolerance_m);
   require_non_negative(p + ".collision_distance_m", collision_distance_m);
   require_positive(p + ".projection_window_m", projection_window_m);
+  require_non_negative(p + ".heading_gate_speed_mps", heading_gate_speed_mps);
   require_positive(p + ".max_cross_track_m", max_cross_track_m);
 }
 
@@ -147,7 +149,10 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
         // Widen the window by the step so a coarsely sampled vehicle cannot outrun it.
         const double w =
             params.projection_window_m + distance_m(convoy_order[k].samples[i - 1], me);
-        projection[k] = trail.project_near(me.x_m, me.y_m, projection[k], w, w);
+        const std::optional<double> heading = me.speed_mps >= params.heading_gate_speed_mps
+                                                  ? std::optional<double>(me.heading_deg)
+                                                  : std::nullopt;
+        projection[k] = trail.project_near(me.x_m, me.y_m, projection[k], w, w, heading);
       }
       arc_m[k] = projection[k].arc_m;
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "convoy/common/angles.h"
 
@@ -93,66 +94,88 @@ TrailProjection LeaderTrail::project_global(double x_m, double y_m) const {
   return to_projection(best);
 }
 
+bool LeaderTrail::agrees(const Hit& h, double east, double north) const {
+  if (h.segment < 0) return -back_x_ * east - back_y_ * north >= 0.0;
+  const Vertex& a = vertices_[h.segment];
+  const Vertex& b = vertices_[h.segment + 1];
+  return (b.x_m - a.x_m) * east + (b.y_m - a.y_m) * north >= 0.0;
+}
+
 TrailProjection LeaderTrail::project_near(double x_m, double y_m, const TrailProjection& previous,
-                                          double behind_m, double ahead_m) const {
+                                          double behind_m, double ahead_m,
+                                          std::optional<double> heading_deg) const {
   const double lo = previous.arc_m - std::max(0.0, behind_m);
   const double hi = previous.arc_m + std::max(0.0, ahead_m);
   const int segments = vertex_count() - 1;
   const int start = std::clamp(previous.segment, -1, segments - 1);
+  const bool gate = heading_deg.has_value() && std::isfinite(*heading_deg);
+  const double east = gate ? std::sin(deg_to_rad(*heading_deg)) : 0.0;
+  const double north = gate ? std::cos(deg_to_rad(*heading_deg)) : 0.0;
 
-  bool found = false;
+  // One scan of the window; `gated`: only segments within 90 deg of the heading count.
+  const auto scan = [&](bool gated, Hit& best) {
+    bool found = false;
+    double best_m = 0.0;        // distance of best
+    double best_shift_m = 0.0;  // |arc - previous arc| of best, for ties
+    const auto consider = [&](const Hit& h) {
+      if (gated && !agrees(h, east, north)) return;
+      if (found && h.distance2_m2 > best.distance2_m2 + kTieEpsilon_m2) return;
+      const double shift_m = std::abs(arc_of(h) - previous.arc_m);
+      if (found && h.distance2_m2 >= best.distance2_m2 - kTieEpsilon_m2 &&
+          shift_m >= best_shift_m) {
+        return;
+      }
+      best = h;
+      best_m = std::sqrt(h.distance2_m2);
+      best_shift_m = shift_m;
+      found = true;
+    };
+    // A chord is never longer than its arc, so every trail point within arc g of vertex v is
+    // at least |P - v| - g from P: the stretch with g < |P - v| - best can be skipped (only
+    // once there is a best: a gated scan may meet no candidate for a while).
+    const auto skippable_m = [&](const Vertex& v) {
+      if (!found) return -1.0;
+      return std::hypot(x_m - v.x_m, y_m - v.y_m) - best_m - kSkipMargin_m;
+    };
+    const auto arc_less = [](const Vertex& v, double arc_m) { return v.arc_m < arc_m; };
+    const auto less_arc = [](double arc_m, const Vertex& v) { return arc_m < v.arc_m; };
+    const auto first = vertices_.begin();
+
+    // Backwards from the previous segment while the segment ends at or after lo.
+    for (int j = start; j >= 0 && vertices_[j + 1].arc_m >= lo;) {
+      consider(hit_on_segment(x_m, y_m, j));
+      const double gap_m = skippable_m(vertices_[j]);
+      if (gap_m > 0.0) {
+        // Next: the segment that starts at or before arc(j) - gap.
+        const auto it = std::upper_bound(first, first + j, vertices_[j].arc_m - gap_m, less_arc);
+        j = static_cast<int>(it - first) - 1;
+      } else {
+        --j;
+      }
+    }
+    if (lo <= 0.0) consider(hit_on_ray(x_m, y_m));
+    // Forwards while the segment starts at or before hi.
+    for (int j = std::max(start + 1, 0); j < segments && vertices_[j].arc_m <= hi;) {
+      consider(hit_on_segment(x_m, y_m, j));
+      const double gap_m = skippable_m(vertices_[j + 1]);
+      if (gap_m > 0.0) {
+        // Next: the segment that ends at or after arc(j + 1) + gap.
+        const auto it = std::lower_bound(first + j + 1, vertices_.end(),
+                                         vertices_[j + 1].arc_m + gap_m, arc_less);
+        j = std::max(j + 1, static_cast<int>(it - first) - 1);
+      } else {
+        ++j;
+      }
+    }
+    return found;
+  };
   Hit best{};
-  double best_m = 0.0;        // distance of best
-  double best_shift_m = 0.0;  // |arc - previous arc| of best, for ties
-  const auto consider = [&](const Hit& h) {
-    if (found && h.distance2_m2 > best.distance2_m2 + kTieEpsilon_m2) return;
-    const double shift_m = std::abs(arc_of(h) - previous.arc_m);
-    if (found && h.distance2_m2 >= best.distance2_m2 - kTieEpsilon_m2 && shift_m >= best_shift_m) {
-      return;
-    }
-    best = h;
-    best_m = std::sqrt(h.distance2_m2);
-    best_shift_m = shift_m;
-    found = true;
-  };
-  // A chord is never longer than its arc, so every trail point within arc g of vertex v is at
-  // least |P - v| - g from P: the stretch with g < |P - v| - best can be skipped.
-  const auto skippable_m = [&](const Vertex& v) {
-    return std::hypot(x_m - v.x_m, y_m - v.y_m) - best_m - kSkipMargin_m;
-  };
-  const auto arc_less = [](const Vertex& v, double arc_m) { return v.arc_m < arc_m; };
-  const auto less_arc = [](double arc_m, const Vertex& v) { return arc_m < v.arc_m; };
-  const auto first = vertices_.begin();
-
-  // Backwards from the previous segment while the segment ends at or after lo.
-  for (int j = start; j >= 0 && vertices_[j + 1].arc_m >= lo;) {
-    consider(hit_on_segment(x_m, y_m, j));
-    const double gap_m = skippable_m(vertices_[j]);
-    if (gap_m > 0.0) {
-      // Next: the segment that starts at or before arc(j) - gap.
-      const auto it = std::upper_bound(first, first + j, vertices_[j].arc_m - gap_m, less_arc);
-      j = static_cast<int>(it - first) - 1;
-    } else {
-      --j;
-    }
-  }
-  if (lo <= 0.0) consider(hit_on_ray(x_m, y_m));
-  // Forwards while the segment starts at or before hi.
-  for (int j = std::max(start + 1, 0); j < segments && vertices_[j].arc_m <= hi;) {
-    consider(hit_on_segment(x_m, y_m, j));
-    const double gap_m = skippable_m(vertices_[j + 1]);
-    if (gap_m > 0.0) {
-      // Next: the segment that ends at or after arc(j + 1) + gap.
-      const auto it = std::lower_bound(first + j + 1, vertices_.end(),
-                                       vertices_[j + 1].arc_m + gap_m, arc_less);
-      j = std::max(j + 1, static_cast<int>(it - first) - 1);
-    } else {
-      ++j;
-    }
-  }
+  if (gate && scan(true, best)) return to_projection(best);
   // The window holds the previous segment unless a zero-width window meets a tail that moved
   // back; keep that segment then.
-  if (!found) best = start < 0 ? hit_on_ray(x_m, y_m) : hit_on_segment(x_m, y_m, start);
+  if (!scan(false, best)) {
+    best = start < 0 ? hit_on_ray(x_m, y_m) : hit_on_segment(x_m, y_m, start);
+  }
   return to_projection(best);
 }
 

@@ -17,7 +17,10 @@
 // is tracked from sample to sample within +-(projection_window_m + the distance the vehicle
 // moved since the last sample) of arc around the previous one, so a circuit run twice never
 // projects onto the earlier lap; only the first sample searches the whole (then one-point)
-// trail. U_0(s) is the leader's speed when it was at arc s.
+// trail. A vehicle under way (speed >= heading_gate_speed_mps) projects only onto trail within
+// 90 deg of its heading when the window holds any, so one driving back beside a stretch the
+// leader drove the other way is not taken to be reversing along it. U_0(s) is the leader's
+// speed when it was at arc s.
 //
 // Off the trail: a vehicle always gets a projection, however far it is from the trail, and r_e
 // stays the along-trail error. A follower counts as in range when |r_e| <= in_range_tolerance_m
@@ -51,6 +54,8 @@ struct MetricsParams {
   double collision_distance_m = 1.0;  ///< a pair closer than this is in collision
   double projection_window_m = 20.0;  ///< arc searched each side of the previous projection
   double max_cross_track_m = 11.0;    ///< farther off the trail is never in range
+  /// A vehicle at least this fast projects only onto trail within 90 deg of its heading.
+  double heading_gate_speed_mps = 0.3;
   /// Throws convoy::ConfigError naming prefix.<field> and the value.
   void validate(const std::string& prefix = "metrics") const;
 };

@@ -16,6 +16,7 @@
 // vertex that the next sample replaces. So a leader at rest does not grow the trail, and a
 // window never holds more than about its width / 1 cm segments.
 
+#include <optional>
 #include <vector>
 
 namespace convoy::metrics {
@@ -50,8 +51,12 @@ class LeaderTrail {
   /// stays valid as the trail grows, since segments are never removed. Ties go to the point
   /// nearest previous.arc_m. Cost is at most proportional to the segments in the window, and
   /// usually logarithmic: stretches provably farther than the best so far are skipped.
+  /// With a (finite) heading_deg, only segments whose direction is within 90 deg of it count
+  /// when the window holds any: a vehicle driving back along a stretch the leader drove the
+  /// other way (a lead-in beside the circuit) then stays on the stretch it really follows.
   TrailProjection project_near(double x_m, double y_m, const TrailProjection& previous,
-                               double behind_m, double ahead_m) const;
+                               double behind_m, double ahead_m,
+                               std::optional<double> heading_deg = std::nullopt) const;
 
   /// The leader's speed when it was at projection p, interpolated along the segment; on the
   /// ray, the leader's first speed.
@@ -77,6 +82,8 @@ class LeaderTrail {
   Hit hit_on_ray(double x_m, double y_m) const;
   Hit hit_on_segment(double x_m, double y_m, int j) const;
   double arc_of(const Hit& h) const;
+  /// Whether the hit's segment (or the ray) points within 90 deg of (east, north).
+  bool agrees(const Hit& h, double east, double north) const;
   TrailProjection to_projection(const Hit& h) const;
 
   double back_x_ = 0.0;  // unit vector of the ray, opposite the first heading
