@@ -233,6 +233,25 @@ TEST(Agent, ALostSignalFromTheNetworkActsAtOnce) {
   EXPECT_EQ(trio.agents[2]->auction().chain(), (std::vector<std::string>{"a", "c"}));
 }
 
+TEST(Agent, WhenTheLeaderIsLostTheNextVehicleLeadsTheRoute) {
+  Trio trio;
+  Agent& b = *trio.agents[1];
+  Agent& c = *trio.agents[2];
+  ASSERT_EQ(b.snapshot().role, Role::kFollower);
+  ASSERT_EQ(b.snapshot().target, "a");
+  trio.run(10.0, {false, true, true});  // a falls silent for longer than the 8 s timeout
+  EXPECT_EQ(b.snapshot().role, Role::kLeader);
+  EXPECT_EQ(b.lost_peers(), (std::vector<std::string>{"a"}));
+  EXPECT_EQ(c.snapshot().role, Role::kFollower);
+  EXPECT_EQ(c.snapshot().target, "b");
+  EXPECT_EQ(c.snapshot().rank, 1);
+  // b drives the route (from its first waypoint): its helm decides on a course, and it seeds
+  // trail points for c.
+  trio.run(3.0, {false, true, true});
+  EXPECT_GT(b.snapshot().decision.speed_mps, 0.0);
+  EXPECT_GT(c.snapshot().follow.queue_length, 0u);
+}
+
 TEST(Agent, StatusCountsThePeersItHears) {
   Trio trio;
   fleet::FleetPort& gs = trio.bus.connect("watcher");
