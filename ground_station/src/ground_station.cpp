@@ -24,10 +24,21 @@ std::vector<std::string> gs_roles() {
 GroundStation::GroundStation(const dds::DdsOptions& options)
     : options_(options),
       qos_(dds::QosLibrary::load(options, gs_roles())),
-      participant_(std::make_unique<dds::Participant>(qos_, options.fleet_domain(), "convoy_gs")),
+      discovery_(std::make_unique<dds::DiscoveryTracker>()),
+      participant_(std::make_unique<dds::Participant>(qos_, options.fleet_domain(), "convoy_gs",
+                                                      discovery_.get())),
       port_ptr_(std::make_unique<dds::DdsFleetPort>(*participant_, "gs")),
       port_(*port_ptr_),
       clock_(std::make_unique<dds::ClockReader>(*participant_)) {}
+
+std::set<std::string> GroundStation::vehicles_reading_tasks() const {
+  std::set<std::string> out;
+  const std::string prefix = "agent_";
+  for (const std::string& name : discovery_->participants_reading(dds::kTaskTopic)) {
+    if (name.rfind(prefix, 0) == 0) out.insert(name.substr(prefix.size()));
+  }
+  return out;
+}
 
 double GroundStation::now_s(double timeout_s) {
   const auto t = clock_->now_s(timeout_s);

@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -91,16 +92,20 @@ convoy::mission::MissionConfig mission_of(const Settings& s) {
 }
 
 // Waits (wall time, up to timeout_s) until `count` vehicles report a status in which each hears
-// the node reports of all the others: an auction posted earlier would close before a vehicle
-// still being discovered could bid. Returns false on timeout or shutdown, after one line on
-// stderr naming who was ready.
+// the node reports of all the others, and this node has discovered each one's task reader: an
+// auction posted earlier would close before a vehicle still being discovered could bid (or
+// even hear the task). Returns false on timeout or shutdown, after one line on stderr naming
+// who was ready.
 bool wait_for_fleet(GroundStation& gs, int count, double timeout_s) {
   std::map<std::string, int> heard;  // vehicle -> peers it hears, from its latest status
   const auto until = std::chrono::steady_clock::now() +
                      std::chrono::milliseconds(static_cast<long>(timeout_s * 1000.0));
+  std::set<std::string> reading;
   auto ready = [&] {
     int n = 0;
-    for (const auto& [name, peers] : heard) n += peers >= count - 1 ? 1 : 0;
+    for (const auto& [name, peers] : heard) {
+      n += peers >= count - 1 && reading.count(name) != 0 ? 1 : 0;
+    }
     return n;
   };
   while (!convoy::shutdown_requested() && std::chrono::steady_clock::now() < until) {
@@ -109,11 +114,13 @@ bool wait_for_fleet(GroundStation& gs, int count, double timeout_s) {
         heard[st->vehicle] = st->peers_heard;
       }
     }
+    reading = gs.vehicles_reading_tasks();
     if (ready() >= count) return true;
   }
   std::string who;
   for (const auto& [name, peers] : heard) {
-    who += (who.empty() ? "" : ", ") + name + " hears " + std::to_string(peers);
+    who += (who.empty() ? "" : ", ") + name + " hears " + std::to_string(peers) +
+           (reading.count(name) != 0 ? "" : " (its task reader not discovered)");
   }
   std::fprintf(stderr,
                "convoy_gs: task: %d of %d vehicles ready after %.0f s (%s); posting anyway\n",

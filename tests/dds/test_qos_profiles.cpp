@@ -132,6 +132,9 @@ TEST_F(QosProfiles, EveryPairIsCompatible) {
   for (const std::string& role : all_roles()) {
     const DataWriterQos w = writer(role + "_writer");
     const DataReaderQos r = reader(role + "_reader");
+    // A killed reader must never be able to stall a writer through a shared-memory lock.
+    EXPECT_EQ(w.data_sharing().kind(), OFF) << role;
+    EXPECT_EQ(r.data_sharing().kind(), OFF) << role;
     EXPECT_FALSE(w.reliability().kind == BEST_EFFORT_RELIABILITY_QOS &&
                  r.reliability().kind == RELIABLE_RELIABILITY_QOS)
         << role;
@@ -162,6 +165,10 @@ TEST_F(QosProfiles, LossyRadioSetOverridesSomeRolesAndKeepsTheRest) {
   EXPECT_LE(seconds(nw.liveliness().lease_duration), seconds(nr.liveliness().lease_duration));
   EXPECT_DOUBLE_EQ(seconds(writer(lossy.writer_profile(kRoleNeighbourError)).lifespan().duration),
                    3.0);
+  for (const std::string& role : all_roles()) {
+    EXPECT_EQ(writer(lossy.writer_profile(role)).data_sharing().kind(), OFF) << role;
+    EXPECT_EQ(reader(lossy.reader_profile(role)).data_sharing().kind(), OFF) << role;
+  }
 }
 
 TEST_F(QosProfiles, ParticipantProfiles) {

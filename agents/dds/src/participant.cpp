@@ -6,7 +6,8 @@ namespace convoy::dds {
 
 using eprosima::fastrtps::types::ReturnCode_t;
 
-Participant::Participant(const QosLibrary& qos, int domain_id, const std::string& name)
+Participant::Participant(const QosLibrary& qos, int domain_id, const std::string& name,
+                         fdds::DomainParticipantListener* listener)
     : qos_(qos) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos pq;
@@ -16,7 +17,9 @@ Participant::Participant(const QosLibrary& qos, int domain_id, const std::string
                    qos.file());
   }
   pq.name(name);
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), pq);
+  // Discovery callbacks reach the listener whatever the mask; no entity status goes to it.
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), pq, listener,
+                                             fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("dds: cannot create participant '" + name + "' in domain " +
                    std::to_string(domain_id) + " with profile '" + qos.participant_profile() +
@@ -32,6 +35,7 @@ Participant::Participant(const QosLibrary& qos, int domain_id, const std::string
 
 Participant::~Participant() {
   if (participant_ == nullptr) return;
+  participant_->set_listener(nullptr);
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }

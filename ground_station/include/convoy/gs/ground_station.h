@@ -4,10 +4,12 @@
 
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "convoy/agent/agent.h"
 #include "convoy/dds/dds_fleet_port.h"
+#include "convoy/dds/discovery_tracker.h"
 #include "convoy/dds/vehicle_bus.h"
 #include "convoy/fleet/messages.h"
 
@@ -29,12 +31,16 @@ class GroundStation {
   /// Waits (wall time) until every matched reader acknowledged what was published, or timeout.
   void flush(double timeout_s);
   int fleet_domain() const { return options_.fleet_domain(); }
+  /// Vehicles (fleet participants "agent_<name>") whose task reader this node has discovered,
+  /// so that a task it posts now reaches them.
+  std::set<std::string> vehicles_reading_tasks() const;
   /// The sim server's time warp, from its clock (1 until a clock sample arrived).
   double warp() const { return clock_->warp(); }
 
  private:
   dds::DdsOptions options_;
   dds::QosLibrary qos_;
+  std::unique_ptr<dds::DiscoveryTracker> discovery_;  // before the participant that calls it
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::DdsFleetPort> port_ptr_;
   dds::DdsFleetPort& port_;

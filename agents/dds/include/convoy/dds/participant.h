@@ -31,8 +31,10 @@ namespace fdds = eprosima::fastdds::dds;
 
 class Participant {
  public:
-  /// Creates a participant in `domain_id` from the library's participant profile.
-  Participant(const QosLibrary& qos, int domain_id, const std::string& name);
+  /// Creates a participant in `domain_id` from the library's participant profile. `listener`
+  /// (not owned; must outlive the participant) hears discovery from the first announcement.
+  Participant(const QosLibrary& qos, int domain_id, const std::string& name,
+              fdds::DomainParticipantListener* listener = nullptr);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
