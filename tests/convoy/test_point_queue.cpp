@@ -173,8 +173,72 @@ TEST(PointQueue, RangeAlongSumsTheTrail) {
 
 TEST(PointQueue, RangeAlongWithOnePoint) {
   PointQueue q(geometry());
-  q.push(pt(1, 3.0, 4.0));
+  TrajectoryPoint p = pt(1, 3.0, 4.0);
+  p.heading_deg = 90.0;  // seeded heading east
+  q.push(p);
+  // The target is past the point, off the ray behind it: own -> point -> target.
   EXPECT_NEAR(q.range_along_m(0.0, 0.0, 3.0, 0.0), 5.0 + 4.0, 1e-12);
+  EXPECT_NEAR(q.range_along_m(0.0, 0.0, 6.0, 4.0), 5.0 + 3.0, 1e-12);
+}
+
+TEST(PointQueue, RangeAlongEndsAtTheTargetWhenItIsBehindTheNewestPoint) {
+  // The target forwards each point as it captures it, up to the capture range ahead of it,
+  // so the newest queued point lies ahead of the target, not behind it.
+  PointQueue q(geometry());
+  for (std::uint64_t i = 0; i <= 10; ++i) q.push(pt(i + 1, static_cast<double>(i), 0.0));
+  // own 3 m behind the first point, target 1.5 m short of the newest (10, 0): arc 3 + 8.5,
+  // not 3 + 10 + 1.5 (which counts the last 1.5 m twice).
+  EXPECT_NEAR(q.range_along_m(-3.0, 0.0, 8.5, 0.0), 11.5, 1e-12);
+  // Beside the trail: its offset is added.
+  EXPECT_NEAR(q.range_along_m(-3.0, 0.0, 5.0, 1.0), 3.0 + 5.0 + 1.0, 1e-12);
+  // On or past the newest point: the sum as before.
+  EXPECT_NEAR(q.range_along_m(-3.0, 0.0, 10.0, 0.0), 13.0, 1e-12);
+  EXPECT_NEAR(q.range_along_m(-3.0, 0.0, 11.0, 0.0), 14.0, 1e-12);
+  EXPECT_NEAR(q.range_along_m(-3.0, 0.0, 11.0, 0.0), brute_range(q, -3.0, 0.0, 11.0, 0.0), 1e-12);
+}
+
+TEST(PointQueue, ATargetThatCutAheadOfItsTrailIsNotCountedFarAhead) {
+  // The target dropped points and forwarded them, so the one point queued lies 42 m beyond
+  // it on the trail (seeded heading east). The follower is abreast of the target, 5 m off.
+  PointQueue q(geometry());
+  TrajectoryPoint p = pt(1, 50.0, 0.0);
+  p.heading_deg = 90.0;
+  q.push(p);
+  const double own_to_point = std::hypot(40.0, 5.0);
+  // own -> point, then 42 m back along the ray behind it: about zero (abreast), where
+  // own -> point -> target would read 82 m.
+  EXPECT_NEAR(q.range_along_m(10.0, 5.0, 8.0, 0.0), own_to_point - 42.0, 1e-12);
+  EXPECT_LT(q.range_along_m(10.0, 5.0, 8.0, 0.0), 0.0);
+  // Nothing is dropped for lag then: the follower is not behind.
+  EXPECT_TRUE(q.drop_lagging(10.0, 5.0, 8.0, 0.0).empty());
+}
+
+TEST(PointQueue, DropLaggingMeasuresToATargetBehindTheNewestPoint) {
+  // A straight trail x = 10 .. 70; the target at x = 25 (the points past it came from its
+  // own drops).
+  auto straight = [] {
+    PointQueue q(geometry());
+    for (std::uint64_t i = 0; i <= 60; ++i) {
+      TrajectoryPoint p = pt(i + 1, 10.0 + static_cast<double>(i), 0.0);
+      p.heading_deg = 90.0;
+      q.push(p);
+    }
+    return q;
+  };
+  // 25 m behind the target: within r_d + max lag (27), so nothing is dropped, where
+  // own -> trail end -> target would read 10 + 60 + 45 = 115.
+  PointQueue behind = straight();
+  EXPECT_NEAR(behind.range_along_m(0.0, 0.0, 25.0, 0.0), 25.0, 1e-9);
+  EXPECT_TRUE(behind.drop_lagging(0.0, 0.0, 25.0, 0.0).empty());
+  // 20 m off the trail: hypot(10, 20) + 15 = 37.4 > 27, so the oldest points go until
+  // cutting across to the front meets the limit: front x = 19 gives 20.02 + 6 = 26.02 and
+  // x = 18 gave 20.1 + 7 = 27.1.
+  PointQueue off = straight();
+  const auto dropped = off.drop_lagging(20.0, -20.0, 25.0, 0.0);
+  EXPECT_EQ(dropped.size(), 9u);
+  ASSERT_GT(off.size(), 1u);
+  EXPECT_DOUBLE_EQ(off.front().x_m, 19.0);
+  EXPECT_NEAR(off.range_along_m(20.0, -20.0, 25.0, 0.0), std::hypot(1.0, 20.0) + 6.0, 1e-9);
 }
 
 PointQueue hairpin_queue() {

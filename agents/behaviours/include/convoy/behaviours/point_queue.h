@@ -7,6 +7,17 @@
 // (points the vehicle has already passed); popped points are returned so that the caller can
 // forward them to its own follower. The range to the target is measured along the queued
 // trail: |own -> first| + sum |p_i -> p_i+1| + |last -> target| (straight line when empty).
+// That holds when the target is at or past the newest point. Usually it is not: the target
+// forwards a point when it captures it, up to the capture range ahead of itself, and a target
+// that dropped points and cut ahead (or swerved) forwarded trail it has not driven. The sum
+// would then count the trail beyond the target twice (about 3 m in steady convoying, so
+// followers closed up to r_d - 3), and read a follower abreast of a cutting target as tens of
+// metres behind. So when some point of the trail is nearer the target than the newest point,
+// the target is placed at its nearest point on the trail, at arc a from the first point and
+// offset d from it, and the range is |own -> first| + a + d. The trail there is the queued
+// polyline plus a ray behind the first point (against the first segment, or against the
+// point's embedded heading when it is alone), so a < 0 for a target behind the first point,
+// and the range is negative for one behind this vehicle.
 // When that range exceeds r_d + max lag, the oldest points are dropped: this vehicle cuts
 // ahead along its trail, but the dropped points are still part of the leader's trail and are
 // returned for forwarding, so the followers behind keep the whole trail.
@@ -54,6 +65,16 @@ class PointQueue {
   void clear();
 
  private:
+  /// Where the target sits along the queued trail: arc from the first point and offset.
+  struct TargetFix {
+    bool behind_newest = false;  ///< the target is nearer the trail than the newest point
+    double arc_m = 0.0;
+    double offset_m = 0.0;
+  };
+  TargetFix locate_target(double target_x_m, double target_y_m) const;
+  double range_with(const TargetFix& fix, double x_m, double y_m, double target_x_m,
+                    double target_y_m) const;
+
   QueueGeometry geometry_;
   std::deque<fleet::TrajectoryPoint> points_;
   double trail_length_m_ = 0.0;  ///< sum of |p_i -> p_i+1| over the queue, kept incrementally
