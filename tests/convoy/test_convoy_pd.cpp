@@ -152,6 +152,38 @@ TEST(ConvoyPdFollower, LookaheadBeyondTheQueueSteersOnTheExtendedTrail) {
               std::atan2(3.0, 6.0) * 180.0 / 3.14159265358979323846, 1e-9);
 }
 
+TEST(ConvoyPdFollower, TurningRoundToJoinAimsWhereTheTrailWillHaveGrown) {
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  // One queued point at (5, -20), seeded heading west; the target 35 m further west along
+  // it. The follower at the origin faces north: the point is 166 deg off, to starboard.
+  auto run = [](double lead_cap_m, double heading_deg, double target_x_m) {
+    ConvoyPdParams p;  // max 1.5 m/s, u_n 1.2: k = 1.25
+    p.join_turn_lead_m = lead_cap_m;
+    BhvConvoyPd bhv("convoy", "me", p);
+    bhv.make_follower("lead", 1);
+    fleet::TrajectoryPoint pt = point(1, 5.0, -20.0);
+    pt.heading_deg = 270.0;
+    bhv.receive_point(pt);
+    Scene s;
+    s.contacts = {{"lead", target_x_m, -20.0, 270.0, 1.2, 0.0}};
+    EXPECT_TRUE(s.at(bhv, 0.0, 0.0, 0.0, heading_deg, 0.0).has_objective);
+    return bhv.follow_state();
+  };
+  const double at_point = std::atan2(5.0, -20.0) * kDeg;  // 166 deg
+  // The lead d solves |(5 - d, -20)| = 1.25 d: d = 20. Capped at 12: aim (-7, -20), to port.
+  EXPECT_NEAR(run(12.0, 0.0, -30.0).desired_course_deg, 360.0 + std::atan2(-7.0, -20.0) * kDeg,
+              1e-9);
+  EXPECT_NEAR(run(30.0, 0.0, -30.0).desired_course_deg, 360.0 + std::atan2(-15.0, -20.0) * kDeg,
+              1e-9);
+  EXPECT_GT(run(30.0, 0.0, -30.0).range_along_m, 27.0);
+  // Off; or not turning round (heading 150: the point is 16 deg off); or not lagging beyond
+  // r_d + max lag (the target 3 m past the point): steer at the point.
+  EXPECT_NEAR(run(0.0, 0.0, -30.0).desired_course_deg, at_point, 1e-9);
+  EXPECT_NEAR(run(12.0, 150.0, -30.0).desired_course_deg, at_point, 1e-9);
+  EXPECT_LT(run(12.0, 0.0, 2.0).range_along_m, 27.0);
+  EXPECT_NEAR(run(12.0, 0.0, 2.0).desired_course_deg, at_point, 1e-9);
+}
+
 TEST(ConvoyPdFollower, EmptyQueueHoldsNearTheTargetAndClosesFromAfar) {
   ConvoyPdParams p;  // hold within 14 m, else half the nominal speed
   BhvConvoyPd bhv("convoy", "me", p);

@@ -248,6 +248,28 @@ TEST(BhvOpRegion, RecoverSteersAtTheClosestBoundaryPoint) {
   EXPECT_FALSE(bhv.latched());
 }
 
+TEST(BhvOpRegion, RecoverToleranceFlattensThePeakAroundTheWayBack) {
+  OpRegionParams p = region(OpRegionMode::kRecover);
+  p.recover_course_tolerance_deg = 60.0;
+  BhvOpRegion bhv("r", p);
+  Scene scene;
+  ASSERT_TRUE(scene.at(bhv, 15.0, 5.0).has_objective);  // way back: 270
+  const int speed = helm::speed_index_of(1.0);
+  for (const int course : {210, 240, 270, 300, 330}) {
+    EXPECT_FLOAT_EQ(scene.grid.at(course, speed), scene.grid.at(270, speed)) << course;
+  }
+  // Beyond it, linear to 0 at 180 deg off: 90 deg off is 30 of the remaining 120 down.
+  EXPECT_LT(scene.grid.at(180, speed), scene.grid.at(210, speed));
+  EXPECT_NEAR(scene.grid.at(180, speed) / scene.grid.at(270, speed), 2.0 / 3.0 * 0.75 + 1.0 / 3.0,
+              0.02);
+  EXPECT_FLOAT_EQ(scene.grid.at(90, 0), 0.0f);
+
+  p.recover_course_tolerance_deg = 90.0;
+  EXPECT_THROW(BhvOpRegion("r", p), ConfigError);
+  p.recover_course_tolerance_deg = -1.0;
+  EXPECT_THROW(BhvOpRegion("r", p), ConfigError);
+}
+
 TEST(BhvOpRegion, RecoverInsideOrUnknownSaysNothing) {
   BhvOpRegion bhv("r", region(OpRegionMode::kRecover, kSquareCw));
   Scene scene;
@@ -291,6 +313,18 @@ TEST(BhvOpRegion, HelmRecoverPointsBackInside) {
   const double rad = deg_to_rad(d.course_deg);
   EXPECT_TRUE(
       point_in_convex_polygon(kSquareCcw, 12.0 + 3.0 * std::sin(rad), 4.0 + 3.0 * std::cos(rad)));
+
+  // With a tolerance, another objective picks among the courses that head back in.
+  helm::Helm tolerant;
+  tolerant.add(std::make_unique<PeakBehaviour>(220.0, 100.0));
+  OpRegionParams p = region(OpRegionMode::kRecover);
+  p.recover_course_tolerance_deg = 60.0;
+  tolerant.add(std::make_unique<BhvOpRegion>("region", p));
+  EXPECT_DOUBLE_EQ(tolerant.tick(ctx).course_deg, 220.0);
+  helm::Helm strict;
+  strict.add(std::make_unique<PeakBehaviour>(220.0, 100.0));
+  strict.add(std::make_unique<BhvOpRegion>("region", region(OpRegionMode::kRecover)));
+  EXPECT_GT(strict.tick(ctx).course_deg, 250.0);
 
   ctx.nav.x_m = 5.0;  // inside: only the waypoint-like objective speaks
   const auto inside = helm.tick(ctx);

@@ -1,5 +1,6 @@
 #include "convoy/behaviours/convoy_pd.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "convoy/common/angles.h"
@@ -47,6 +48,28 @@ bool extended_aim(const PointQueue& queue, double x_m, double y_m, double lookah
   aim_x_m = last.x_m + d * ux;
   aim_y_m = last.y_m + d * uy;
   return true;
+}
+
+// Where a follower turning round to join aims: ahead of the newest point p along its embedded
+// heading, by how far the trail's end will have grown (at u_n) when this vehicle gets there
+// (at max speed), capped at join_turn_lead_m. With k = max / u_n > 1 that lead d solves
+// |w + d u| = k d for w = p - own: (k^2 - 1) d^2 - 2 (w.u) d - |w|^2 = 0.
+void join_turn_aim(const fleet::TrajectoryPoint& p, double x_m, double y_m,
+                   const ConvoyPdParams& params, double& aim_x_m, double& aim_y_m) {
+  const double ux = std::sin(deg_to_rad(p.heading_deg));
+  const double uy = std::cos(deg_to_rad(p.heading_deg));
+  const double wx = p.x_m - x_m;
+  const double wy = p.y_m - y_m;
+  const double ratio = params.max_speed_mps / params.nominal_speed_mps;
+  const double a = ratio * ratio - 1.0;
+  const double wu = wx * ux + wy * uy;
+  double lead_m = params.join_turn_lead_m;
+  if (a > 1e-9) {
+    lead_m = std::min(lead_m, (wu + std::sqrt(wu * wu + a * (wx * wx + wy * wy))) / a);
+  }
+  lead_m = std::max(lead_m, 0.0);
+  aim_x_m = p.x_m + lead_m * ux;
+  aim_y_m = p.y_m + lead_m * uy;
 }
 
 }  // namespace
@@ -255,6 +278,13 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
     if (!reached && params_.course_extension_chord_m > 0.0) {
       extended_aim(queue_, nav.x_m, nav.y_m, params_.course_lookahead_m,
                    params_.course_extension_chord_m, aim_x_m, aim_y_m);
+    }
+    const double limit_m = params_.ideal_range_m + params_.max_lag_m;
+    if (params_.join_turn_lead_m > 0.0 && reached && aim == &queue_.points().back() &&
+        follow_.range_along_m > limit_m &&
+        std::abs(wrap_deg_180(bearing_deg(aim_x_m - nav.x_m, aim_y_m - nav.y_m) -
+                              nav.heading_deg)) > 90.0) {
+      join_turn_aim(*aim, nav.x_m, nav.y_m, params_, aim_x_m, aim_y_m);
     }
     follow_.desired_course_deg = bearing_deg(aim_x_m - nav.x_m, aim_y_m - nav.y_m);
   }

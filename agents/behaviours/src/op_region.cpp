@@ -144,9 +144,11 @@ helm::BehaviourOutput BhvOpRegion::tick(const helm::HelmContext& ctx, helm::Util
   if (!std::isfinite(x) || !std::isfinite(y) || contains(x, y)) return out;
   const Point2 target = closest_point_on_boundary(params_.polygon, x, y);
   const double course_deg = bearing_deg(target.x_m - x, target.y_m - y);
-  grid.set_coupled(helm::course_peak({.centre = course_deg, .base_width = 180.0}),
-                   helm::speed_peak({.centre = kRecoverSpeedMps, .base_width = kRecoverSpeedMps}),
-                   2.0, 1.0);
+  const double tolerance_deg = params_.recover_course_tolerance_deg;
+  grid.set_coupled(
+      helm::course_peak(
+          {.centre = course_deg, .peak_width = tolerance_deg, .base_width = 180.0 - tolerance_deg}),
+      helm::speed_peak({.centre = kRecoverSpeedMps, .base_width = kRecoverSpeedMps}), 2.0, 1.0);
   out.has_objective = true;
   out.priority_weight = params_.priority;
   return out;

@@ -90,6 +90,7 @@ void ConvoyPdParams::validate(const std::string& p) const {
   require_in_range(p + ".course_base_width_deg", course_base_width_deg, 1.0, 180.0);
   require_in_range(p + ".course_lookahead_m", course_lookahead_m, 0.0, 50.0);
   require_in_range(p + ".course_extension_chord_m", course_extension_chord_m, 0.0, 50.0);
+  require_in_range(p + ".join_turn_lead_m", join_turn_lead_m, 0.0, 100.0);
   require_positive(p + ".priority", priority);
 }
 
@@ -148,6 +149,10 @@ void OpRegionParams::validate(const std::string& p) const {
   }
   validate_points(p + ".polygon", polygon);
   require_positive(p + ".priority", priority);
+  if (!(recover_course_tolerance_deg >= 0.0 && recover_course_tolerance_deg < 90.0)) {
+    fail_config(p + ".recover_course_tolerance_deg", recover_course_tolerance_deg,
+                "must be in [0, 90)");
+  }
 }
 
 }  // namespace convoy::behaviours

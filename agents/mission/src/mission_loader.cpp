@@ -110,6 +110,7 @@ constexpr KeyRename kKeyRenames[] = {
     {"convoy_pd.course_base_width_deg", "convoy_course_base_width_deg"},
     {"convoy_pd.course_lookahead_m", "course_lookahead_m"},
     {"convoy_pd.course_extension_chord_m", "course_extension_chord_m"},
+    {"convoy_pd.join_turn_lead_m", "join_turn_lead_m"},
     {"convoy_pd.empty_queue_hold_range_m", "empty_queue_hold_range_m"},
     {"convoy_pd.coupling_error_limit_m", "gains.coupling_error_limit_m"},
     {"frontseat.heading_pid.kp", "frontseat.heading_kp"},
@@ -197,6 +198,7 @@ void read_convoy_pd(const pb::Mission& in, behaviours::ConvoyPdParams& out) {
   if (in.has_empty_queue_hold_range_m()) {
     out.empty_queue_hold_range_m = in.empty_queue_hold_range_m();
   }
+  if (in.has_join_turn_lead_m()) out.join_turn_lead_m = in.join_turn_lead_m();
 
   const pb::Gains& g = in.gains();
   if (g.has_kp1()) out.kp1 = g.kp1();
@@ -334,6 +336,9 @@ class MissionReader {
                     "op_region.polygon", "op_region.polygon_points");
     if (region.has_mode()) cfg.op_region.mode = read_mode(region.mode());
     if (region.has_priority()) cfg.op_region.priority = region.priority();
+    if (region.has_recover_course_tolerance_deg()) {
+      cfg.op_region.recover_course_tolerance_deg = region.recover_course_tolerance_deg();
+    }
 
     read_environment(file_.environment(), cfg.environment);
     read_comms(file_.comms(), cfg.comms);

@@ -31,8 +31,9 @@ Point2 closest_point_on_boundary(const std::vector<Point2>& polygon, double x_m,
 ///   latch also survives the life-cycle hooks). Inside and not latched: nothing.
 /// - kRecover: outside, an objective with weight = priority: a course peak at the bearing to
 ///   the closest point of the boundary (the shortest way back in; this keeps the excursion
-///   small, where steering at the centroid would cross deep into the region), coupled 2:1 with
-///   a speed peak at kRecoverSpeedMps. Inside, or a non-finite position: nothing.
+///   small, where steering at the centroid would cross deep into the region), flat within
+///   recover_course_tolerance_deg of it, coupled 2:1 with a speed peak at kRecoverSpeedMps.
+///   Inside, or a non-finite position: nothing.
 class BhvOpRegion : public helm::Behaviour {
  public:
   /// Speed of the recover objective: moderate, well inside the domain's 2 m/s.

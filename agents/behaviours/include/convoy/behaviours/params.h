@@ -71,6 +71,13 @@ struct ConvoyPdParams {
   /// the chord over its last this-many metres, and the follower steers at the point of the
   /// extension course_lookahead_m away. 0 = off (steer at the newest point).
   double course_extension_chord_m = 0.0;
+  /// Joining: a follower lagging beyond r_d + max lag, whose aim is the newest queued point
+  /// and lies more than 90 deg off its heading (it must turn round), aims instead ahead of that
+  /// point along its embedded heading, by as far as the trail's end will have grown at u_n
+  /// when the follower gets there at max_speed_mps, at most this. It so turns round toward
+  /// where it will join; steering at the point, the shorter turn can be the way away from
+  /// the trail's growth (a U-turn's two ways differ by a few degrees). 0 = off.
+  double join_turn_lead_m = 0.0;
   double priority = 200.0;
   void validate(const std::string& prefix = "convoy_pd") const;
 };
@@ -126,6 +133,11 @@ struct OpRegionParams {
   /// trigger_on_poly_entry): the paper's start area lies on the region's edge.
   bool arm_on_entry = true;
   double priority = 300.0;  ///< weight of the recover objective
+  /// Recover: every course within this of the way back in has the full course utility (it
+  /// still heads in at least cos(this) as fast), so the other behaviours choose among them;
+  /// beyond it the utility falls linearly to 0 at 180 deg off. 0 = a single peak at the way
+  /// back. In [0, 90).
+  double recover_course_tolerance_deg = 0.0;
   void validate(const std::string& prefix = "op_region") const;
 };
 
