@@ -1,6 +1,7 @@
 // convoy_bench: the deterministic runner. A whole convoy mission in one process on a virtual
 // clock, for each policy asked; prints Table I of the paper (or one JSON object with --json)
-// and, with --out, writes CSV time series and plots.
+// and, with --out, writes CSV time series (tracks, range errors, every vehicle's decisions)
+// and plots.
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -62,7 +63,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 60.0));
   app.add_option("--wind-mps", wind, "mean wind speed (gusting)")->check(CLI::Range(0.0, 30.0));
   app.add_flag("--json", json, "print one JSON object on stdout instead of tables");
-  app.add_option("--out", out_dir, "directory for CSV time series and plots");
+  app.add_option("--out", out_dir,
+                 "directory for CSV time series (tracks, range errors, every vehicle's "
+                 "decisions) and plots");
   app.add_flag("--progress", progress, "progress bar on stderr");
   try {
     app.parse(argc, argv);
@@ -86,6 +89,7 @@ int main(int argc, char** argv) {
     if (latency >= 0.0) options.latency_s = latency;
     if (wind >= 0.0) options.wind_mps = wind;
     if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
+    options.record_decisions = !out_dir.empty();
 
     nlohmann::json runs = nlohmann::json::array();
     for (Policy p : policies_of(policy)) {

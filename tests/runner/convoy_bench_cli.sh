@@ -19,6 +19,20 @@ grep -q '"convoy_formed":true' "$tmp/a.json" || fail "convoy did not form"
 /usr/bin/python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["runs"][0]; assert 0 <= r["all"]["ptic"] <= 1' "$tmp/a.json" \
   || fail "JSON does not parse or ptic out of [0, 1]"
 
+# --out: the CSV time series and plots, every vehicle's decisions among them (one row per
+# vehicle and sample, as in the tracks).
+"$bench" --mission "$src/missions/stress_circuit.pbtxt" --policy pd --laps 1 --json \
+  --out "$tmp/out_dir" > /dev/null 2> "$tmp/out_err" || fail "--out run failed: $(cat "$tmp/out_err")"
+dec="$tmp/out_dir/decisions_pd.csv"
+[ -s "$dec" ] || fail "no decisions_pd.csv"
+head -1 "$dec" | grep -q '^t_s,vehicle,role,target,rank,follow_valid,queue_length,' \
+  || fail "decisions header: $(head -1 "$dec")"
+tracks_rows=$(($(wc -l < "$tmp/out_dir/tracks_pd.csv") - 1))
+dec_rows=$(($(wc -l < "$dec") - 1))
+[ "$dec_rows" -eq "$tracks_rows" ] || fail "decisions rows $dec_rows, tracks rows $tracks_rows"
+grep -q ',cal,leader,' "$dec" || fail "no leader row in decisions"
+grep -q ',follower,cal,1,1,' "$dec" || fail "no follower of cal in decisions"
+
 expect_error() {  # expect_error PATTERN ARGS...: non-zero exit, one stderr line matching
   local pattern="$1"; shift
   if "$bench" "$@" > "$tmp/out" 2> "$tmp/err"; then fail "exit 0 for: $*"; fi

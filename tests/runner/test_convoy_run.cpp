@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "convoy/common/validation.h"
 
 namespace convoy::runner {
@@ -50,6 +52,44 @@ TEST(ConvoyRun, SmallMissionFormsByAuctionAndConvoys) {
   EXPECT_GT(r.metrics.followers[0].I_s, 0.85);
   EXPECT_GT(r.sim_seconds, 100.0);
   EXPECT_LT(r.sim_seconds, 600.0);  // ended when the leader finished, not at the hard stop
+}
+
+TEST(ConvoyRun, RecordsEveryVehiclesDecisionsAtEachSampleWhenAsked) {
+  RunOptions o;
+  o.policy = behaviours::Policy::kPd;
+  EXPECT_TRUE(run_convoy(small_mission(), o).decisions.empty());  // off by default
+  o.record_decisions = true;
+  const RunResult r = run_convoy(small_mission(), o);
+  ASSERT_EQ(r.tracks.size(), 3u);
+  const std::size_t samples = r.tracks.front().samples.size();
+  ASSERT_EQ(r.decisions.size(), 3 * samples);
+  const std::string& leader = r.chain.front();
+  for (std::size_t i = 0; i < r.decisions.size(); ++i) {
+    const DecisionSample& d = r.decisions[i];
+    EXPECT_DOUBLE_EQ(d.t_s, r.tracks.front().samples[i / 3].t_s);
+    if (d.role == agent::Role::kIdle) {
+      EXPECT_FALSE(d.all_stop_reason.empty()) << d.t_s;
+    }
+  }
+  // By the end the leader leads and each follower follows the vehicle ahead of it in the chain,
+  // with the convoy behaviour's view and the helm's choice both recorded.
+  for (std::size_t k = 0; k < 3; ++k) {
+    const DecisionSample& d = r.decisions[r.decisions.size() - 3 + k];
+    if (d.vehicle == leader) {
+      EXPECT_EQ(d.role, agent::Role::kLeader);
+      EXPECT_FALSE(d.follow_valid);
+      continue;
+    }
+    EXPECT_EQ(d.role, agent::Role::kFollower);
+    const auto at = std::find(r.chain.begin(), r.chain.end(), d.vehicle);
+    ASSERT_NE(at, r.chain.end());
+    ASSERT_NE(at, r.chain.begin());
+    EXPECT_EQ(d.target, *(at - 1));
+    EXPECT_EQ(d.rank, at - r.chain.begin());
+    EXPECT_TRUE(d.follow_valid);
+    EXPECT_NEAR(d.range_error_m, d.range_along_m - 7.0, 1e-9);
+    EXPECT_GE(d.objectives, 1);
+  }
 }
 
 TEST(ConvoyRun, AVehicleComingOnlineLateJoinsAtTheTail) {

@@ -91,6 +91,36 @@ agent::AgentParams agent_params_for(const mission::MissionConfig& m, const std::
   return p;
 }
 
+namespace {
+
+void record_decisions(double t_s, const std::vector<std::unique_ptr<agent::Agent>>& agents,
+                      std::vector<DecisionSample>& out) {
+  for (const auto& a : agents) {
+    const agent::AgentSnapshot& sn = a->snapshot();
+    DecisionSample d;
+    d.t_s = t_s;
+    d.vehicle = a->name();
+    d.role = sn.role;
+    d.target = sn.target;
+    d.rank = sn.rank;
+    d.follow_valid = sn.role == agent::Role::kFollower && sn.follow.valid;
+    if (d.follow_valid) {
+      d.queue_length = sn.follow.queue_length;
+      d.range_along_m = sn.follow.range_along_m;
+      d.range_error_m = sn.follow.range_error_m;
+      d.convoy_course_deg = sn.follow.desired_course_deg;
+      d.convoy_speed_mps = sn.follow.desired_speed_mps;
+    }
+    d.helm_course_deg = sn.decision.course_deg;
+    d.helm_speed_mps = sn.decision.speed_mps;
+    d.objectives = sn.decision.objectives;
+    if (sn.decision.all_stop) d.all_stop_reason = sn.decision.all_stop_reason;
+    out.push_back(std::move(d));
+  }
+}
+
+}  // namespace
+
 RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const mission::MissionConfig m = apply_options(mission_in, options);
@@ -123,6 +153,7 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
   const int sample_every = std::max(1, static_cast<int>(std::lround(options.sample_period_s / dt)));
   const long max_steps = std::lround(m.duration_s / dt);
   std::vector<metrics::VehicleTrack> tracks(m.vehicles.size());
+  std::vector<DecisionSample> decisions;
   for (std::size_t i = 0; i < tracks.size(); ++i) tracks[i].name = m.vehicles[i].name;
 
   double task_sent_s = -1.0;
@@ -160,6 +191,7 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
         const hull::HullState& s = hulls.state(i);
         tracks[i].samples.push_back({t, s.x_m, s.y_m, k.heading_deg, k.speed_over_ground_mps});
       }
+      if (options.record_decisions) record_decisions(t, agents, decisions);
     }
     if (route_done_s >= 0.0) break;  // the mission ends with the leader's route
     if (options.progress && step % 5000 == 0) {
@@ -199,6 +231,7 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
         r.tracks.begin(), r.tracks.begin() + static_cast<std::ptrdiff_t>(r.chain.size()));
     r.metrics = metrics::compute_convoy_metrics(ordered, mp);
   }
+  r.decisions = std::move(decisions);
   r.bus = bus.counters();
   r.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

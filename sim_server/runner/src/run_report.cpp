@@ -89,6 +89,22 @@ void print_run_table(const RunResult& r) {
   std::fflush(stdout);
 }
 
+namespace {
+
+// A CSV field: quoted, with inner quotes doubled, when it holds a comma, quote or line break.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+  return out;
+}
+
+}  // namespace
+
 void write_run_csv(const std::filesystem::path& dir, const RunResult& r) {
   const std::string policy = behaviours::to_string(r.policy);
   {
@@ -100,6 +116,20 @@ void write_run_csv(const std::filesystem::path& dir, const RunResult& r) {
         out.print("{:.2f},{},{},{:.3f},{:.3f},{:.2f},{:.3f}\n", s.t_s, r.tracks[k].name, rank,
                   s.x_m, s.y_m, s.heading_deg, s.speed_mps);
       }
+    }
+  }
+  if (!r.decisions.empty()) {
+    auto out = fmt::output_file((dir / ("decisions_" + policy + ".csv")).string());
+    out.print(
+        "t_s,vehicle,role,target,rank,follow_valid,queue_length,range_along_m,range_error_m,"
+        "convoy_course_deg,convoy_speed_mps,helm_course_deg,helm_speed_mps,objectives,"
+        "all_stop_reason\n");
+    for (const DecisionSample& d : r.decisions) {
+      out.print("{:.2f},{},{},{},{},{},{},{:.3f},{:.3f},{:.1f},{:.2f},{:.1f},{:.2f},{},{}\n", d.t_s,
+                d.vehicle, agent::to_string(d.role), d.target, d.rank, d.follow_valid ? 1 : 0,
+                d.queue_length, d.range_along_m, d.range_error_m, d.convoy_course_deg,
+                d.convoy_speed_mps, d.helm_course_deg, d.helm_speed_mps, d.objectives,
+                csv_field(d.all_stop_reason));
     }
   }
   auto out = fmt::output_file((dir / ("range_error_" + policy + ".csv")).string());

@@ -28,6 +28,8 @@ struct RunOptions {
   std::optional<double> latency_s;  ///< comms latency
   std::optional<double> wind_mps;   ///< mean wind speed (gust std = 0.14 x mean when set)
   double sample_period_s = 0.5;     ///< track sampling for the metrics
+  /// Also record every vehicle's decisions at each sample (RunResult::decisions).
+  bool record_decisions = false;
   /// Called now and then with the fraction of the mission done (for a progress bar).
   std::function<void(double)> progress;
 };
@@ -38,6 +40,27 @@ mission::MissionConfig apply_options(const mission::MissionConfig& mission,
 
 /// The agent parameters of vehicle `name` in mission m (the same in every runner).
 agent::AgentParams agent_params_for(const mission::MissionConfig& m, const std::string& name);
+
+/// What one vehicle's autonomy had decided at a sample time: its role, the convoy behaviour's
+/// view (valid only for a follower with a known target) and the helm's choice. For tuning and
+/// for finding out why a vehicle did what it did; the metrics do not use it.
+struct DecisionSample {
+  double t_s = 0.0;
+  std::string vehicle;
+  agent::Role role = agent::Role::kIdle;
+  std::string target;  ///< empty unless following
+  int rank = 0;        ///< place in the convoy, 0 for the leader
+  bool follow_valid = false;
+  std::size_t queue_length = 0;
+  double range_along_m = 0.0;  ///< the follower's own range estimate along its queue
+  double range_error_m = 0.0;
+  double convoy_course_deg = 0.0;  ///< what the convoy behaviour asked for
+  double convoy_speed_mps = 0.0;
+  double helm_course_deg = 0.0;  ///< what the helm chose from every objective
+  double helm_speed_mps = 0.0;
+  int objectives = 0;           ///< behaviours that spoke
+  std::string all_stop_reason;  ///< empty unless the helm stopped the vehicle
+};
 
 struct RunResult {
   behaviours::Policy policy = behaviours::Policy::kPdPsc;
@@ -50,6 +73,7 @@ struct RunResult {
   std::vector<metrics::VehicleTrack> tracks;  ///< in chain order (unplaced vehicles last)
   double sim_seconds = 0.0;
   double wall_seconds = 0.0;
+  std::vector<DecisionSample> decisions;  ///< with RunOptions::record_decisions, time order
   fleet::BusCounters bus;
   std::uint64_t rejected_samples = 0;
 };

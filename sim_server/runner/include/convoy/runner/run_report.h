@@ -22,7 +22,8 @@ nlohmann::json run_to_json(const RunResult& run);
 /// Table I for one run, on stdout.
 void print_run_table(const RunResult& run);
 
-/// tracks_<policy>.csv and range_error_<policy>.csv in dir (which must exist).
+/// tracks_<policy>.csv and range_error_<policy>.csv in dir (which must exist), and
+/// decisions_<policy>.csv when the run recorded decisions.
 void write_run_csv(const std::filesystem::path& dir, const RunResult& run);
 
 /// Draws the Fig. 7/8 PNGs from the CSV files in dir with scripts/plot_convoy.py. Returns false
