@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
     double first_stamp_s = -1.0;
     std::uint64_t ticks = 0;
     convoy::agent::Role last_role = convoy::agent::Role::kIdle;
+    bool last_halted = false;
     auto last_nav_wall = std::chrono::steady_clock::now();
     while (!convoy::shutdown_requested()) {
       const auto nav = link.wait_nav(0.2);
@@ -105,7 +106,12 @@ int main(int argc, char** argv) {
                      convoy::agent::to_string(snap.role), snap.target.empty() ? "" : " of ",
                      snap.target.c_str());
       }
+      if (verbose && snap.halted != last_halted) {
+        std::fprintf(stderr, "convoy_agent %s: t = %.1f s, %s\n", name.c_str(), nav->stamp_s,
+                     snap.halted ? "halted" : "resumed");
+      }
       last_role = snap.role;
+      last_halted = snap.halted;
     }
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -79,12 +79,16 @@ pb::FleetRecord to_record(const fleet::FleetMessage& message, double received_si
           p->set_in_range(m.in_range);
           p->set_behaviours(m.behaviours);
           p->set_stamp_s(m.stamp_s);
+          p->set_peers_heard(m.peers_heard);
+          p->set_activity(fleet::to_string(m.activity));
+          p->set_halted(m.halted);
+          p->set_last_command_id(m.last_command_id);
         } else if constexpr (std::is_same_v<T, fleet::GroundCommand>) {
           auto* p = r.mutable_ground_command();
-          p->set_kind(m.kind == fleet::GroundCommandKind::kHalt     ? "halt"
-                      : m.kind == fleet::GroundCommandKind::kResume ? "resume"
-                                                                    : "return");
+          p->set_kind(fleet::to_string(m.kind));
           p->set_stamp_s(m.stamp_s);
+          p->set_command_id(m.command_id);
+          p->set_vehicle(m.vehicle);
         }
       },
       message);
@@ -150,16 +154,26 @@ bool from_record(const pb::FleetRecord& r, fleet::FleetMessage& out) {
       s.behaviours = p.behaviours();
       s.stamp_s = p.stamp_s();
       s.peers_heard = p.peers_heard();
+      // Logs written before activities were recorded read as idle.
+      if (!p.activity().empty()) {
+        const auto activity = fleet::activity_from_string(p.activity());
+        if (!activity) return false;
+        s.activity = *activity;
+      }
+      s.halted = p.halted();
+      s.last_command_id = p.last_command_id();
       out = s;
       return true;
     }
     case pb::FleetRecord::kGroundCommand: {
       const auto& p = r.ground_command();
+      const auto kind = fleet::command_kind_from_string(p.kind());
+      if (!kind) return false;
       fleet::GroundCommand g;
-      g.kind = p.kind() == "halt"     ? fleet::GroundCommandKind::kHalt
-               : p.kind() == "resume" ? fleet::GroundCommandKind::kResume
-                                      : fleet::GroundCommandKind::kReturn;
+      g.kind = *kind;
       g.stamp_s = p.stamp_s();
+      g.command_id = p.command_id();
+      g.vehicle = p.vehicle();
       out = g;
       return true;
     }

@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   double loss = -1.0, latency = -1.0, wind = -1.0;
   bool json = false, progress = false;
   std::string out_dir;
+  std::vector<std::string> commands;
   app.add_option("--mission", mission_path, "mission file (protobuf text format)")
       ->capture_default_str();
   app.add_option("--policy", policy, "baseline, pd, pd_psc or all")
@@ -62,6 +63,9 @@ int main(int argc, char** argv) {
   app.add_option("--latency-s", latency, "fleet message latency, sim seconds")
       ->check(CLI::Range(0.0, 60.0));
   app.add_option("--wind-mps", wind, "mean wind speed (gusting)")->check(CLI::Range(0.0, 30.0));
+  app.add_option("--command", commands,
+                 "ground command KIND@T[:VEHICLE] (halt, resume, return at sim second T, to one "
+                 "vehicle or all); repeatable. The run then lasts the mission's duration");
   app.add_flag("--json", json, "print one JSON object on stdout instead of tables");
   app.add_option("--out", out_dir,
                  "directory for CSV time series (tracks, range errors, every vehicle's "
@@ -88,6 +92,10 @@ int main(int argc, char** argv) {
     if (loss >= 0.0) options.loss = loss;
     if (latency >= 0.0) options.latency_s = latency;
     if (wind >= 0.0) options.wind_mps = wind;
+    for (const std::string& c : commands) {
+      options.commands.push_back(convoy::runner::parse_scheduled_command(c, "--command"));
+    }
+    options.run_full_duration = !options.commands.empty();
     if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
     options.record_decisions = !out_dir.empty();
 

@@ -141,14 +141,16 @@ TEST(Agent, WinsTheWaypointTaskAndLeadsThenHaltStopsIt) {
   }
   EXPECT_EQ(a.snapshot().role, Role::kLeader);
   EXPECT_GT(cmd.left_pct + cmd.right_pct, 0.0);  // driving to the first waypoint
-  gs.publish(fleet::GroundCommand{fleet::GroundCommandKind::kHalt, 3.0});
+  gs.publish(fleet::GroundCommand{
+      .kind = fleet::GroundCommandKind::kHalt, .stamp_s = 3.0, .command_id = 1, .vehicle = {}});
   bus.advance_to(3.1);
   nav.stamp_s = 3.1;
   cmd = a.tick(3.1, nav);
   EXPECT_TRUE(a.snapshot().halted);
   EXPECT_EQ(cmd.left_pct, 0.0);
   EXPECT_EQ(cmd.right_pct, 0.0);
-  gs.publish(fleet::GroundCommand{fleet::GroundCommandKind::kResume, 3.2});
+  gs.publish(fleet::GroundCommand{
+      .kind = fleet::GroundCommandKind::kResume, .stamp_s = 3.2, .command_id = 2, .vehicle = {}});
   bus.advance_to(3.2);
   nav.stamp_s = 3.2;
   a.tick(3.2, nav);

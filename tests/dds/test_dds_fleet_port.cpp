@@ -75,7 +75,8 @@ TEST(DdsFleetPort, EveryKindArrivesIntactAndOwnSamplesStayHome) {
   st.stamp_s = 14.0;
   st.peers_heard = 4;
   a.publish(st);
-  a.publish(fleet::GroundCommand{fleet::GroundCommandKind::kHalt, 15.0});
+  a.publish(fleet::GroundCommand{
+      .kind = fleet::GroundCommandKind::kHalt, .stamp_s = 15.0, .command_id = 1, .vehicle = {}});
 
   const auto got = collect(b, 7, 5.0);
   ASSERT_EQ(got.size(), 7u);

@@ -14,7 +14,7 @@ namespace {
 
 MissionConfig valid_config() {
   MissionConfig c;
-  c.vehicles = {{"abe", 35.56, -2.67, 46.0}, {"ben", 46.68, -2.13, 152.0}};
+  c.vehicles = {{"abe", 35.56, -2.67, 46.0, 0.0, {}}, {"ben", 46.68, -2.13, 152.0, 0.0, {}}};
   c.waypoint.points = {{-68.0, -136.0}, {47.0, -118.0}, {120.0, -47.0}};
   return c;
 }

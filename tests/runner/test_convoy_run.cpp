@@ -16,8 +16,9 @@ namespace {
 mission::MissionConfig small_mission() {
   mission::MissionConfig m;
   m.name = "small";
-  m.vehicles = {
-      {"abe", -30.0, -20.0, 80.0}, {"ben", -45.0, 5.0, 120.0}, {"cal", -60.0, -35.0, 60.0}};
+  m.vehicles = {{"abe", -30.0, -20.0, 80.0, 0.0, {}},
+                {"ben", -45.0, 5.0, 120.0, 0.0, {}},
+                {"cal", -60.0, -35.0, 60.0, 0.0, {}}};
   m.waypoint.points = {{0.0, 0.0}, {120.0, 0.0}, {120.0, -60.0}, {0.0, -60.0}};
   m.waypoint.laps = 1;
   m.duration_s = 600.0;

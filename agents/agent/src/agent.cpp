@@ -1,5 +1,6 @@
 #include "convoy/agent/agent.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "convoy/common/angles.h"
@@ -13,6 +14,9 @@ constexpr double kMaxCoordinateM = 1e6;
 constexpr double kMaxSpeedMps = 50.0;
 constexpr std::size_t kMaxNameLength = 64;
 constexpr std::size_t kMaxRoutePoints = 10000;
+// Command ids remembered so that re-sent copies are not applied twice; an operator never has
+// this many commands in flight.
+constexpr std::size_t kRememberedCommands = 256;
 
 bool finite_all(std::initializer_list<double> values) {
   for (double v : values) {
@@ -32,8 +36,16 @@ const char* to_string(Role role) {
     case Role::kIdle: return "idle";
     case Role::kLeader: return "leader";
     case Role::kFollower: return "follower";
+    case Role::kReturning: return "returning";
   }
   return "unknown";
+}
+
+std::optional<Role> role_from_string(const std::string& text) {
+  for (Role r : {Role::kIdle, Role::kLeader, Role::kFollower, Role::kReturning}) {
+    if (text == to_string(r)) return r;
+  }
+  return std::nullopt;
 }
 
 bool valid_vehicle_name(const std::string& name) {
@@ -129,11 +141,26 @@ bool sanitize(const fleet::FleetMessage& message, RejectCounters& counters) {
       return true;
     }
     bool operator()(const fleet::GroundCommand& m) const {
+      if (!m.vehicle.empty() && !valid_vehicle_name(m.vehicle)) return r(c.bad_name);
       if (!std::isfinite(m.stamp_s)) return r(c.non_finite);
       return true;
     }
   };
   return std::visit(Visitor{counters, reject}, message);
+}
+
+void ReturnParams::validate() const {
+  if (home) {
+    require_in_range("agent.return.home.x_m", home->x_m, -kMaxCoordinateM, kMaxCoordinateM);
+    require_in_range("agent.return.home.y_m", home->y_m, -kMaxCoordinateM, kMaxCoordinateM);
+  }
+  require_in_range("agent.return.speed_mps", speed_mps, 0.1, 2.0);
+  require_positive("agent.return.arrive_radius_m", arrive_radius_m);
+  require_positive("agent.return.hold_radius_m", hold_radius_m);
+  if (hold_radius_m <= arrive_radius_m) {
+    fail_config("agent.return.hold_radius_m", hold_radius_m,
+                "must be larger than agent.return.arrive_radius_m");
+  }
 }
 
 void AgentParams::validate() const {
@@ -147,6 +174,8 @@ void AgentParams::validate() const {
   op_region.validate();
   auction.validate();
   frontseat.validate();
+  return_home.validate();
+  require_positive("agent.in_range_tolerance_m", in_range_tolerance_m);
   require_positive("agent.node_report_period_s", node_report_period_s);
   require_positive("agent.status_period_s", status_period_s);
   require_positive("agent.contact_timeout_s", contact_timeout_s);
@@ -176,6 +205,13 @@ Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
   auto* region =
       helm_.add(std::make_unique<behaviours::BhvOpRegion>("op_region", params_.op_region));
   region->set_run_condition([this] { return role_ != Role::kIdle; });
+  behaviours::WaypointParams home = params_.waypoint;
+  home.capture_radius_m = params_.return_home.arrive_radius_m;
+  home.slip_radius_m = params_.return_home.arrive_radius_m;
+  home.speed_mps = params_.return_home.speed_mps;
+  return_home_ = helm_.add(std::make_unique<behaviours::BhvWaypoint>("return_home", home));
+  return_home_->set_run_condition([this] { return role_ == Role::kReturning && !at_home_; });
+  home_ = params_.return_home.home;
 }
 
 void Agent::handle(const fleet::FleetMessage& message) {
@@ -189,14 +225,46 @@ void Agent::handle(const fleet::FleetMessage& message) {
     helm::Contact& c = contacts_[n->vehicle];
     if (n->stamp_s < c.stamp_s) return;  // out of order
     c = helm::Contact{n->vehicle, n->x_m, n->y_m, n->heading_deg, n->speed_mps, n->stamp_s};
+    // It left the convoy (a return command we may have missed): not a place to follow.
+    if (role_from_string(n->mode) == Role::kReturning) drop_from_chain(n->vehicle);
   } else if (const auto* t = std::get_if<fleet::Task>(&message)) {
     auction_.on_task(*t);
   } else if (const auto* b = std::get_if<fleet::Bid>(&message)) {
     auction_.on_bid(*b);
   } else if (const auto* g = std::get_if<fleet::GroundCommand>(&message)) {
-    if (g->kind == fleet::GroundCommandKind::kHalt) halted_ = true;
-    if (g->kind == fleet::GroundCommandKind::kResume) halted_ = false;
+    apply_command(*g);
   }
+}
+
+void Agent::apply_command(const fleet::GroundCommand& g) {
+  if (g.command_id != 0) {
+    if (std::find(applied_commands_.begin(), applied_commands_.end(), g.command_id) !=
+        applied_commands_.end()) {
+      return;  // a re-sent copy
+    }
+    applied_commands_.push_back(g.command_id);
+    if (applied_commands_.size() > kRememberedCommands) applied_commands_.pop_front();
+  }
+  if (!g.applies_to(params_.name)) {
+    if (g.kind == fleet::GroundCommandKind::kReturn) drop_from_chain(g.vehicle);
+    return;
+  }
+  switch (g.kind) {
+    case fleet::GroundCommandKind::kHalt: halted_ = true; break;
+    case fleet::GroundCommandKind::kResume: halted_ = false; break;
+    case fleet::GroundCommandKind::kReturn: start_return(); break;
+  }
+  last_command_id_ = g.command_id;
+  status_due_ = true;
+}
+
+void Agent::start_return() {
+  if (role_ == Role::kReturning) return;
+  role_ = Role::kReturning;
+  at_home_ = false;
+  auction_.leave();
+  convoy_pd_->leave();
+  if (home_) return_home_->assign({*home_}, 1, params_.return_home.speed_mps);
 }
 
 std::vector<std::string> Agent::lost_peers() const {
@@ -219,6 +287,11 @@ void Agent::lose_peer(const std::string& name) {
   }
   wreck.speed_mps = 0.0;  // a dead hull drifts to a stop where it was last seen
   lost_[name] = wreck;
+  drop_from_chain(name);
+}
+
+void Agent::drop_from_chain(const std::string& name) {
+  if (name == params_.name) return;
   auction_.remove_vehicle(name);
   if (role_ != Role::kFollower) return;
   const int rank = auction_.rank_of(params_.name);
@@ -233,7 +306,7 @@ void Agent::lose_peer(const std::string& name) {
   }
   if (rank > 0 && (target != convoy_pd_->target() || rank != convoy_pd_->rank())) {
     convoy_pd_->make_follower(target, rank);
-    baseline_->make_follower(target);
+    if (target != baseline_->target()) baseline_->make_follower(target);
   }
 }
 
@@ -279,7 +352,8 @@ void Agent::publish_periodic(double now_s, const NavInput& nav) {
     fleet_.publish(fleet::NodeReport{params_.name, nav.x_m, nav.y_m, nav.heading_deg, nav.speed_mps,
                                      now_s, to_string(role_)});
   }
-  if (now_s - last_status_s_ >= params_.status_period_s) {
+  if (status_due_ || now_s - last_status_s_ >= params_.status_period_s) {
+    status_due_ = false;
     last_status_s_ = now_s;
     const behaviours::ConvoyFollowState& f = snapshot_.follow;
     fleet::ConvoyStatus s;
@@ -292,15 +366,43 @@ void Agent::publish_periodic(double now_s, const NavInput& nav) {
     s.speed_error_mps = f.speed_error_mps;
     s.desired_speed_mps = snapshot_.decision.speed_mps;
     s.desired_heading_deg = snapshot_.decision.course_deg;
-    s.in_range = role_ == Role::kFollower && f.valid && std::abs(f.range_error_m) <= 4.0;
+    s.activity = snapshot_.activity;
+    s.in_range = s.activity == fleet::Activity::kConvoying &&
+                 std::abs(f.range_error_m) <= params_.in_range_tolerance_m;
     s.behaviours = behaviour_states();
     s.stamp_s = now_s;
     s.peers_heard = static_cast<int>(contacts_.size());
+    s.halted = halted_;
+    s.last_command_id = last_command_id_;
     fleet_.publish(s);
   }
 }
 
+fleet::Activity Agent::activity(const NavInput& nav) {
+  switch (role_) {
+    case Role::kIdle: return fleet::Activity::kIdle;
+    case Role::kLeader: return fleet::Activity::kLeading;
+    case Role::kFollower: {
+      const behaviours::ConvoyFollowState& f = snapshot_.follow;
+      return f.valid && f.joined ? fleet::Activity::kConvoying : fleet::Activity::kJoining;
+    }
+    case Role::kReturning: break;
+  }
+  if (!home_) return fleet::Activity::kReturning;
+  const double off_m = std::hypot(nav.x_m - home_->x_m, nav.y_m - home_->y_m);
+  if (!at_home_ && return_home_->state() == helm::BehaviourState::kComplete) at_home_ = true;
+  if (at_home_ && off_m > params_.return_home.hold_radius_m) {
+    at_home_ = false;  // drifted off: drive back
+    return_home_->assign({*home_}, 1, params_.return_home.speed_mps);
+  }
+  return at_home_ ? fleet::Activity::kHome : fleet::Activity::kReturning;
+}
+
 frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
+  if (!home_) {
+    home_ = Point2{nav.x_m, nav.y_m};
+    if (role_ == Role::kReturning) return_home_->assign({*home_}, 1, params_.return_home.speed_mps);
+  }
   for (const fleet::FleetMessage& m : fleet_.take_inbox()) handle(m);
   for (const std::string& name : fleet_.take_lost_peers()) lose_peer(name);
   check_silent_peers(now_s);
@@ -356,11 +458,15 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   snapshot_.follower = convoy_pd_->follower();
   snapshot_.follow = params_.policy == behaviours::Policy::kBaseline ? baseline_->follow_state()
                                                                      : convoy_pd_->follow_state();
-  snapshot_.route_complete = waypoint_->state() == helm::BehaviourState::kComplete;
+  snapshot_.route_complete =
+      role_ == Role::kLeader && waypoint_->state() == helm::BehaviourState::kComplete;
+  snapshot_.activity = activity(nav);
+  snapshot_.last_command_id = last_command_id_;
 
   publish_periodic(now_s, nav);
 
-  const bool stop = halted_ || snapshot_.decision.all_stop;
+  const bool stop =
+      halted_ || snapshot_.decision.all_stop || snapshot_.activity == fleet::Activity::kHome;
   frontseat_.set_nav(nav.heading_deg, nav.speed_mps, nav.stamp_s);
   frontseat_.set_helm(snapshot_.decision.course_deg, stop ? 0.0 : snapshot_.decision.speed_mps,
                       now_s);

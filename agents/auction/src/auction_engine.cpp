@@ -42,6 +42,15 @@ void AuctionEngine::remove_vehicle(const std::string& name) {
   chain_.erase(std::remove(chain_.begin(), chain_.end(), name), chain_.end());
 }
 
+void AuctionEngine::leave() {
+  left_ = true;
+  assigned_ = true;  // never bids again
+  if (std::find(removed_.begin(), removed_.end(), self_) == removed_.end()) {
+    removed_.push_back(self_);
+  }
+  chain_.erase(std::remove(chain_.begin(), chain_.end(), self_), chain_.end());
+}
+
 std::string AuctionEngine::target_of(const std::string& name) const {
   const auto it = std::find(chain_.begin(), chain_.end(), name);
   if (it == chain_.end() || it == chain_.begin()) return {};
@@ -78,7 +87,7 @@ void AuctionEngine::resolve_conflict(const fleet::Task& incoming) {
         a.closed = true;
       }
     }
-    if (loser.back() == self_ && assigned_) {
+    if (loser.back() == self_ && assigned_ && !left_) {
       assigned_ = false;
       withdrawn_ = true;
       for (auto& [other_id, other] : auctions_) {  // free again: bid where allowed

@@ -80,6 +80,7 @@ helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
       const double off = wrap_deg_180(bearing_deg(aft.x_m - x, aft.y_m - y) - ctx.nav.heading_deg);
       remove = std::abs(off) > 90.0;
     }
+    follow_.joined |= remove;  // captured or slipped: on the target's trail
     if (!remove) remove = markers_.size() > 1 && tail_length() > params_.tail_length_max_m;
     if (!remove) break;
     markers_.pop_front();

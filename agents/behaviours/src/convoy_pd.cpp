@@ -111,9 +111,22 @@ void BhvConvoyPd::make_leader(std::uint32_t convoy_id) {
 }
 
 void BhvConvoyPd::make_follower(const std::string& target, int rank) {
+  if (role_ != ConvoyRole::kFollower) follow_ = ConvoyFollowState{};
   role_ = ConvoyRole::kFollower;
   target_ = target;
   rank_ = rank;
+}
+
+void BhvConvoyPd::leave() {
+  role_ = ConvoyRole::kNone;
+  target_.clear();
+  follower_.clear();
+  rank_ = 0;
+  queue_.clear();
+  follow_ = ConvoyFollowState{};
+  outgoing_.clear();
+  held_.clear();
+  recent_.clear();
 }
 
 void BhvConvoyPd::set_follower(const std::string& follower) {
@@ -215,7 +228,10 @@ void BhvConvoyPd::tick_leader(const helm::HelmContext& ctx) {
 helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
                                                  helm::UtilityGrid& grid) {
   const helm::OwnNav& nav = ctx.nav;
-  for (fleet::TrajectoryPoint& p : queue_.update(nav.x_m, nav.y_m, nav.heading_deg)) emit(p);
+  for (fleet::TrajectoryPoint& p : queue_.update(nav.x_m, nav.y_m, nav.heading_deg)) {
+    follow_.joined = true;
+    emit(p);
+  }
 
   // Where the target is: its latest node report, else the newest queued point.
   const helm::Contact* target = nullptr;

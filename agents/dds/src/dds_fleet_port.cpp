@@ -140,8 +140,19 @@ void DdsFleetPort::publish(const fleet::FleetMessage& message) {
 std::vector<fleet::FleetMessage> DdsFleetPort::take_inbox() {
   flush_points();
   std::vector<fleet::FleetMessage> inbox;
-  auto add = [&inbox](auto samples) {
-    for (const auto& s : samples) inbox.emplace_back(from_wire(s));
+  std::uint64_t unknown = 0;
+  auto add = [&inbox, &unknown](auto samples) {
+    for (const auto& s : samples) {
+      auto m = from_wire(s);
+      if constexpr (std::is_same_v<decltype(m), fleet::FleetMessage> ||
+                    !requires { m.has_value(); }) {
+        inbox.emplace_back(std::move(m));
+      } else if (m) {
+        inbox.emplace_back(std::move(*m));
+      } else {
+        ++unknown;
+      }
+    }
   };
   add(take_all<convoy_idl::TaskPubSubType::type>(task_r_, &participant_));
   add(take_all<convoy_idl::BidPubSubType::type>(bid_r_, &participant_));
@@ -174,6 +185,7 @@ std::vector<fleet::FleetMessage> DdsFleetPort::take_inbox() {
   }
   std::lock_guard<std::mutex> lock(mutex_);
   counters_.received += inbox.size();
+  counters_.unknown_kind += unknown;
   return inbox;
 }
 

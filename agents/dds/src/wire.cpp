@@ -126,11 +126,32 @@ convoy_idl::ConvoyStatus to_wire(const fleet::ConvoyStatus& m) {
   w.behaviours(m.behaviours);
   w.stamp_s(m.stamp_s);
   w.peers_heard(m.peers_heard);
+  switch (m.activity) {
+    case fleet::Activity::kIdle: w.activity(convoy_idl::ACTIVITY_IDLE); break;
+    case fleet::Activity::kLeading: w.activity(convoy_idl::ACTIVITY_LEADING); break;
+    case fleet::Activity::kJoining: w.activity(convoy_idl::ACTIVITY_JOINING); break;
+    case fleet::Activity::kConvoying: w.activity(convoy_idl::ACTIVITY_CONVOYING); break;
+    case fleet::Activity::kReturning: w.activity(convoy_idl::ACTIVITY_RETURNING); break;
+    case fleet::Activity::kHome: w.activity(convoy_idl::ACTIVITY_HOME); break;
+  }
+  w.halted(m.halted);
+  w.last_command_id(m.last_command_id);
   return w;
 }
 
-fleet::ConvoyStatus from_wire(const convoy_idl::ConvoyStatus& w) {
+std::optional<fleet::ConvoyStatus> from_wire(const convoy_idl::ConvoyStatus& w) {
   fleet::ConvoyStatus m;
+  switch (w.activity()) {
+    case convoy_idl::ACTIVITY_IDLE: m.activity = fleet::Activity::kIdle; break;
+    case convoy_idl::ACTIVITY_LEADING: m.activity = fleet::Activity::kLeading; break;
+    case convoy_idl::ACTIVITY_JOINING: m.activity = fleet::Activity::kJoining; break;
+    case convoy_idl::ACTIVITY_CONVOYING: m.activity = fleet::Activity::kConvoying; break;
+    case convoy_idl::ACTIVITY_RETURNING: m.activity = fleet::Activity::kReturning; break;
+    case convoy_idl::ACTIVITY_HOME: m.activity = fleet::Activity::kHome; break;
+    default: return std::nullopt;
+  }
+  m.halted = w.halted();
+  m.last_command_id = w.last_command_id();
   m.vehicle = w.vehicle();
   m.role = w.role();
   m.target = w.target();
@@ -156,17 +177,22 @@ convoy_idl::GroundCommand to_wire(const fleet::GroundCommand& m, const std::stri
   }
   w.issuer(issuer);
   w.stamp_s(m.stamp_s);
+  w.command_id(m.command_id);
+  w.vehicle(m.vehicle);
   return w;
 }
 
-fleet::GroundCommand from_wire(const convoy_idl::GroundCommand& w) {
+std::optional<fleet::GroundCommand> from_wire(const convoy_idl::GroundCommand& w) {
   fleet::GroundCommand m;
   switch (w.kind()) {
     case convoy_idl::COMMAND_HALT: m.kind = fleet::GroundCommandKind::kHalt; break;
     case convoy_idl::COMMAND_RESUME: m.kind = fleet::GroundCommandKind::kResume; break;
-    default: m.kind = fleet::GroundCommandKind::kReturn; break;
+    case convoy_idl::COMMAND_RETURN: m.kind = fleet::GroundCommandKind::kReturn; break;
+    default: return std::nullopt;
   }
   m.stamp_s = w.stamp_s();
+  m.command_id = w.command_id();
+  m.vehicle = w.vehicle();
   return m;
 }
 

@@ -15,4 +15,41 @@ const char* kind_name(const FleetMessage& message) {
   return std::visit(Visitor{}, message);
 }
 
+const char* to_string(Activity activity) {
+  switch (activity) {
+    case Activity::kIdle: return "idle";
+    case Activity::kLeading: return "leading";
+    case Activity::kJoining: return "joining";
+    case Activity::kConvoying: return "convoying";
+    case Activity::kReturning: return "returning";
+    case Activity::kHome: return "home";
+  }
+  return "unknown";
+}
+
+const char* to_string(GroundCommandKind kind) {
+  switch (kind) {
+    case GroundCommandKind::kHalt: return "halt";
+    case GroundCommandKind::kResume: return "resume";
+    case GroundCommandKind::kReturn: return "return";
+  }
+  return "unknown";
+}
+
+std::optional<Activity> activity_from_string(const std::string& text) {
+  for (Activity a : {Activity::kIdle, Activity::kLeading, Activity::kJoining, Activity::kConvoying,
+                     Activity::kReturning, Activity::kHome}) {
+    if (text == to_string(a)) return a;
+  }
+  return std::nullopt;
+}
+
+std::optional<GroundCommandKind> command_kind_from_string(const std::string& text) {
+  for (GroundCommandKind k :
+       {GroundCommandKind::kHalt, GroundCommandKind::kResume, GroundCommandKind::kReturn}) {
+    if (text == to_string(k)) return k;
+  }
+  return std::nullopt;
+}
+
 }  // namespace convoy::fleet

@@ -50,6 +50,10 @@ void validate_vehicles(const std::vector<VehicleStart>& vehicles) {
       fail_config(k + ".heading_deg", v.heading_deg, "must be in [0, 360)");
     }
     require_in_range(k + ".start_s", v.start_s, 0.0, 1e6);
+    if (v.home) {
+      require_in_range(k + ".home.x_m", v.home->x_m, -kMaxCoordinateM, kMaxCoordinateM);
+      require_in_range(k + ".home.y_m", v.home->y_m, -kMaxCoordinateM, kMaxCoordinateM);
+    }
   }
 }
 

@@ -316,6 +316,7 @@ class MissionReader {
       if (v.has_y_m()) start.y_m = v.y_m();
       if (v.has_heading_deg()) start.heading_deg = v.heading_deg();
       if (v.has_start_s()) start.start_s = v.start_s();
+      if (v.has_home()) start.home = Point2{v.home().x_m(), v.home().y_m()};
       cfg.vehicles.push_back(start);
     }
 

@@ -42,13 +42,51 @@ void add_vehicles(mission::MissionConfig& m, int count, std::uint64_t seed) {
       if (!clear) continue;
       char name[16];
       std::snprintf(name, sizeof name, "v%02d", static_cast<int>(m.vehicles.size()) + 1);
-      m.vehicles.push_back({name, x, y, std::floor(360.0 * rng.uniform())});
+      mission::VehicleStart added;
+      added.name = name;
+      added.x_m = x;
+      added.y_m = y;
+      added.heading_deg = std::floor(360.0 * rng.uniform());
+      m.vehicles.push_back(added);
       break;
     }
   }
 }
 
 }  // namespace
+
+ScheduledCommand parse_scheduled_command(const std::string& text, const std::string& key) {
+  const auto fail = [&](const std::string& rule) -> ScheduledCommand {
+    throw ConfigError(key + " = " + quote_value(text) + ": " + rule);
+  };
+  const std::size_t at = text.find('@');
+  if (at == std::string::npos) return fail("expected KIND@T or KIND@T:VEHICLE");
+  const std::string kind = text.substr(0, at);
+  ScheduledCommand c;
+  if (kind == "halt") {
+    c.command.kind = fleet::GroundCommandKind::kHalt;
+  } else if (kind == "resume") {
+    c.command.kind = fleet::GroundCommandKind::kResume;
+  } else if (kind == "return") {
+    c.command.kind = fleet::GroundCommandKind::kReturn;
+  } else {
+    return fail("unknown command " + quote_value(kind) + " (known: halt, resume, return)");
+  }
+  const std::size_t colon = text.find(':', at);
+  const std::string time = text.substr(at + 1, colon == std::string::npos ? colon : colon - at - 1);
+  char* end = nullptr;
+  c.at_s = std::strtod(time.c_str(), &end);
+  if (time.empty() || end != time.c_str() + time.size() || !std::isfinite(c.at_s) || c.at_s < 0.0) {
+    return fail("time " + quote_value(time) + " must be a number of sim seconds >= 0");
+  }
+  if (colon != std::string::npos) {
+    c.command.vehicle = text.substr(colon + 1);
+    if (!agent::valid_vehicle_name(c.command.vehicle)) {
+      return fail("vehicle " + quote_value(c.command.vehicle) + " is not a vehicle name");
+    }
+  }
+  return c;
+}
 
 mission::MissionConfig apply_options(const mission::MissionConfig& mission, const RunOptions& o) {
   mission::MissionConfig m = mission;
@@ -88,6 +126,9 @@ agent::AgentParams agent_params_for(const mission::MissionConfig& m, const std::
   p.auction = m.auction;
   p.frontseat = m.frontseat;
   p.frontseat.control_period_s = m.control_period_s;
+  for (const auto& v : m.vehicles) {
+    if (v.name == name && v.home) p.return_home.home = *v.home;
+  }
   return p;
 }
 
@@ -156,6 +197,16 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
   std::vector<DecisionSample> decisions;
   for (std::size_t i = 0; i < tracks.size(); ++i) tracks[i].name = m.vehicles[i].name;
 
+  std::vector<ScheduledCommand> commands = options.commands;
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const auto& a, const auto& b) { return a.at_s < b.at_s; });
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    if (commands[i].command.command_id == 0) {
+      commands[i].command.command_id = static_cast<std::uint32_t>(i + 1);
+    }
+  }
+  std::size_t next_command = 0;
+
   double task_sent_s = -1.0;
   double route_done_s = -1.0;
   long step = 0;
@@ -168,6 +219,11 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
         if (task_sent_s < 0.0) task.posted_s = t;
         task_sent_s = t;
         gs.publish(task);
+      }
+      for (; next_command < commands.size() && commands[next_command].at_s <= t; ++next_command) {
+        fleet::GroundCommand c = commands[next_command].command;
+        c.stamp_s = t;
+        gs.publish(c);
       }
       bus.advance_to(t);
       gs.take_inbox();
@@ -193,7 +249,8 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
       }
       if (options.record_decisions) record_decisions(t, agents, decisions);
     }
-    if (route_done_s >= 0.0) break;  // the mission ends with the leader's route
+    // The mission ends with the leader's route.
+    if (route_done_s >= 0.0 && !options.run_full_duration) break;
     if (options.progress && step % 5000 == 0) {
       options.progress(static_cast<double>(step) / static_cast<double>(max_steps));
     }

@@ -6,12 +6,23 @@
 // Roles follow the auctions: idle (no objective: all-stop) until it wins a task; the leader
 // runs the waypoint behaviour and seeds trajectory points (ConvoyPD leader mode); followers run
 // ConvoyPD (policies pd, pd_psc) or ConvoyBaseline (policy baseline). Collision avoidance and
-// the operating region run in every assigned role. Every received sample is sanitised; bad
+// the operating region run in every role but idle. Every received sample is sanitised; bad
 // ones are dropped and counted.
+//
+// Ground commands: each applies to one named vehicle or to all, and is applied once per
+// command id (re-sent copies are ignored, so a late copy of an old halt cannot undo a resume).
+// Halt gives zero thrust while the autonomy goes on (auctions, queues, reports), so resume
+// picks up where the fleet is. Return leaves the convoy for good and drives to the home point
+// (role returning), then holds there with zero thrust, driving back if it drifts off (home).
+// A vehicle that hears another told to return, or sees it returning, takes it out of the chain
+// as it would a lost one, but keeps avoiding it. The status after a command is sent at once
+// and carries its id (the acknowledgement).
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +38,15 @@
 
 namespace convoy::agent {
 
+/// Going home on a return command.
+struct ReturnParams {
+  std::optional<Point2> home;    ///< default: where the vehicle first had navigation
+  double speed_mps = 1.0;        ///< on the way home
+  double arrive_radius_m = 2.0;  ///< home is reached inside this radius
+  double hold_radius_m = 5.0;    ///< a vehicle at home drifted beyond this drives back
+  void validate() const;         ///< throws convoy::ConfigError naming agent.return.<field>
+};
+
 struct AgentParams {
   std::string name;
   behaviours::Policy policy = behaviours::Policy::kPdPsc;
@@ -37,6 +57,9 @@ struct AgentParams {
   behaviours::OpRegionParams op_region;
   auction::AuctionParams auction;
   frontseat::FrontseatParams frontseat;
+  ReturnParams return_home;
+  /// A convoying follower with |r_e| within this is in range (its status' in_range).
+  double in_range_tolerance_m = 4.0;
   double node_report_period_s = 0.5;
   double status_period_s = 1.0;
   double contact_timeout_s = 10.0;  ///< contacts silent this long are forgotten
@@ -50,15 +73,18 @@ struct AgentParams {
 /// Own navigation from the vehicle bus (the helm's view of it, sim-time stamped).
 using NavInput = helm::OwnNav;
 
-enum class Role { kIdle, kLeader, kFollower };
+enum class Role { kIdle, kLeader, kFollower, kReturning };
 const char* to_string(Role role);
+/// The role named by to_string(), if any.
+std::optional<Role> role_from_string(const std::string& text);
 
 /// Counts of received samples dropped by sanitising, by reason.
 struct RejectCounters {
   std::uint64_t non_finite = 0;
   std::uint64_t out_of_range = 0;
   std::uint64_t bad_name = 0;
-  std::uint64_t total() const { return non_finite + out_of_range + bad_name; }
+  std::uint64_t unknown_kind = 0;  ///< enum values this build does not know (counted at the wire)
+  std::uint64_t total() const { return non_finite + out_of_range + bad_name + unknown_kind; }
 };
 
 struct AgentSnapshot {
@@ -71,6 +97,8 @@ struct AgentSnapshot {
   frontseat::FrontseatOutput frontseat;
   bool halted = false;
   bool route_complete = false;  ///< leader: the waypoint behaviour finished
+  fleet::Activity activity = fleet::Activity::kIdle;
+  std::uint32_t last_command_id = 0;  ///< the last ground command applied
 };
 
 class Agent {
@@ -90,7 +118,12 @@ class Agent {
 
  private:
   void handle(const fleet::FleetMessage& message);
+  void apply_command(const fleet::GroundCommand& command);
+  void start_return();
+  /// Takes `name` out of the chain and re-targets (or takes the lead) as the chain now says.
+  void drop_from_chain(const std::string& name);
   void lose_peer(const std::string& name);
+  fleet::Activity activity(const NavInput& nav);
   void check_silent_peers(double now_s);
   void apply(const auction::Assignment& won);
   void publish_periodic(double now_s, const NavInput& nav);
@@ -102,12 +135,18 @@ class Agent {
   auction::AuctionEngine auction_;
   frontseat::Frontseat frontseat_;
   behaviours::BhvWaypoint* waypoint_ = nullptr;
+  behaviours::BhvWaypoint* return_home_ = nullptr;
   behaviours::BhvConvoyPd* convoy_pd_ = nullptr;
   behaviours::BhvConvoyBaseline* baseline_ = nullptr;
   behaviours::BhvCollisionAvoidance* avoid_ = nullptr;
   Role role_ = Role::kIdle;
   fleet::Task won_task_;  ///< the task this vehicle won (carries the route)
   bool halted_ = false;
+  std::optional<Point2> home_;
+  bool at_home_ = false;
+  std::uint32_t last_command_id_ = 0;
+  std::deque<std::uint32_t> applied_commands_;  ///< recent command ids, for re-sent copies
+  bool status_due_ = false;                     ///< send the status on this tick
   std::map<std::string, helm::Contact> contacts_;
   std::map<std::string, helm::Contact> lost_;  ///< lost vehicles, where they were last seen
   std::vector<helm::Contact> contact_list_;

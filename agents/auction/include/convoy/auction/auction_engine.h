@@ -75,6 +75,10 @@ class AuctionEngine {
 
   /// Takes `name` out of the chain (and out of every chain heard later).
   void remove_vehicle(const std::string& name);
+  /// This vehicle leaves the convoy for good (a return command): out of its own chain, and it
+  /// bids on, wins and posts nothing from now on.
+  void leave();
+  bool left() const { return left_; }
   /// The vehicle ahead of `name` in the chain; empty for the leader or a vehicle not in it.
   std::string target_of(const std::string& name) const;
   /// Position of `name` in the chain (0: leader), or -1.
@@ -107,6 +111,7 @@ class AuctionEngine {
   double last_issued_close_s_ = -1.0;  ///< when the last task this vehicle posted closed
   std::optional<fleet::Task> route_;   ///< the route, from the tasks heard
   bool withdrawn_ = false;             ///< reported by the next tick
+  bool left_ = false;
   std::vector<std::vector<std::string>> void_chains_;  ///< voided claims: chain up to claimant
 };
 

@@ -35,6 +35,7 @@ class BhvConvoyBaseline : public helm::Behaviour {
     markers_.clear();
     speeds_.clear();
     trail_started_ = false;
+    follow_ = ConvoyFollowState{};
   }
   const std::string& target() const { return target_; }
 

@@ -44,6 +44,9 @@ struct ConvoyFollowState {
   double desired_course_deg = 0.0;
   std::size_t queue_length = 0;
   bool valid = false;  ///< false until the target's position is known
+  /// True once this vehicle has reached its target's trail (captured or slipped a point of
+  /// it); until then it is joining, and its range is no measure of convoying.
+  bool joined = false;
 };
 
 /// A follower's IvP objective (both convoy policies): a course peak at the desired course
@@ -58,7 +61,11 @@ class BhvConvoyPd : public helm::Behaviour {
   BhvConvoyPd(std::string name, std::string vehicle, const ConvoyPdParams& params);
 
   void make_leader(std::uint32_t convoy_id);
+  /// Follows `target` at place `rank`. A vehicle that already follows keeps its queue and its
+  /// `joined` state (a new target ahead on the same trail, after a loss).
   void make_follower(const std::string& target, int rank);
+  /// Leaves the convoy: no role, no queue, nothing more sent.
+  void leave();
   void set_follower(const std::string& follower);
   ConvoyRole role() const { return role_; }
   const std::string& target() const { return target_; }

@@ -2,6 +2,7 @@
 // Conversions between the core's structs and the generated IDL types. Pure field copies: the
 // checks on received values are the core's sanitising (agent/sanitize) and the sim server's.
 
+#include <optional>
 #include <string>
 
 #include "convoy/agent/agent.h"
@@ -25,8 +26,10 @@ fleet::NodeReport from_wire(const convoy_idl::NodeReport& w);
 /// Unknown enum values map to a kind the receiver's sanitising rejects (see fleet::Task).
 fleet::Task from_wire(const convoy_idl::Task& w);
 fleet::Bid from_wire(const convoy_idl::Bid& w);
-fleet::ConvoyStatus from_wire(const convoy_idl::ConvoyStatus& w);
-fleet::GroundCommand from_wire(const convoy_idl::GroundCommand& w);
+/// Empty for an activity this build does not know (the receiver drops and counts it).
+std::optional<fleet::ConvoyStatus> from_wire(const convoy_idl::ConvoyStatus& w);
+/// Empty for a command kind this build does not know: never read as some other command.
+std::optional<fleet::GroundCommand> from_wire(const convoy_idl::GroundCommand& w);
 
 convoy_idl::NavigationState nav_to_wire(const std::string& vehicle, const agent::NavInput& nav,
                                         double course_over_ground_deg);

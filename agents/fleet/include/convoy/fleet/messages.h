@@ -3,6 +3,7 @@
 // types) at the DDS adapter, or passed as they are by the in-memory bus. Times are sim seconds.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -70,6 +71,19 @@ struct Bid {
   double stamp_s = 0.0;
 };
 
+/// What a vehicle is doing, as its status tells the ground station.
+enum class Activity {
+  kIdle,       ///< no task: all-stop
+  kLeading,    ///< drives the route
+  kJoining,    ///< assigned a place, not yet on its target's trail
+  kConvoying,  ///< on its target's trail
+  kReturning,  ///< left the convoy on a return command, driving home
+  kHome,       ///< at its home point, holding there
+};
+const char* to_string(Activity activity);
+/// The activity named by to_string(), if any.
+std::optional<Activity> activity_from_string(const std::string& text);
+
 /// What one vehicle says about its convoy state (ground station status and logs).
 struct ConvoyStatus {
   std::string vehicle;
@@ -81,17 +95,34 @@ struct ConvoyStatus {
   double speed_error_mps = 0.0;
   double desired_speed_mps = 0.0;
   double desired_heading_deg = 0.0;
-  bool in_range = false;
+  bool in_range = false;   ///< a convoying follower within the in-range tolerance of r_d
   std::string behaviours;  ///< "name:state,..." of the helm's behaviours
   double stamp_s = 0.0;
   int peers_heard = 0;  ///< other vehicles whose node reports this one hears (fleet readiness)
+  Activity activity = Activity::kIdle;
+  bool halted = false;                ///< holding on a halt command
+  std::uint32_t last_command_id = 0;  ///< the last ground command this vehicle applied (0: none)
 };
 
-enum class GroundCommandKind { kHalt, kResume, kReturn };
+enum class GroundCommandKind {
+  kHalt,    ///< all-stop where it is, keeping its place in the convoy
+  kResume,  ///< go on after a halt
+  kReturn,  ///< leave the convoy and drive to its home point, then hold there
+};
+const char* to_string(GroundCommandKind kind);
+/// The kind named by to_string() ("halt", "resume", "return"), if any.
+std::optional<GroundCommandKind> command_kind_from_string(const std::string& text);
 
+/// An operator's command. Every vehicle hears it; it applies to `vehicle`, or to every vehicle
+/// when that is empty. The issuer picks a non-zero command_id per command (a re-sent copy keeps
+/// it) and each vehicle that applied it says so in its status (last_command_id).
 struct GroundCommand {
   GroundCommandKind kind = GroundCommandKind::kHalt;
   double stamp_s = 0.0;
+  std::uint32_t command_id = 0;
+  std::string vehicle;  ///< empty: every vehicle
+  /// True when the command applies to vehicle `name`.
+  bool applies_to(const std::string& name) const { return vehicle.empty() || vehicle == name; }
 };
 
 using FleetMessage = std::variant<TrajectoryPoint, NeighbourError, NodeReport, Task, Bid,

@@ -3,6 +3,7 @@
 // text-format mission file by load_mission() (mission_loader.h) or built in code by tests.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,8 @@ struct VehicleStart {
   double x_m = 0.0;
   double y_m = 0.0;
   double heading_deg = 0.0;
-  double start_s = 0.0;  ///< the agent comes online at this sim time (single-process runs)
+  double start_s = 0.0;        ///< the agent comes online at this sim time (single-process runs)
+  std::optional<Point2> home;  ///< where a return command sends it; default: the start
 };
 
 struct MissionConfig {

@@ -18,6 +18,16 @@
 
 namespace convoy::runner {
 
+/// A ground command the runner's "gs" endpoint sends at a sim time.
+struct ScheduledCommand {
+  double at_s = 0.0;
+  fleet::GroundCommand command;
+};
+
+/// Parses "KIND@T" or "KIND@T:VEHICLE" (KIND halt, resume or return; T sim seconds >= 0), as
+/// convoy_bench's --command takes it. Throws convoy::ConfigError naming `key` and the text.
+ScheduledCommand parse_scheduled_command(const std::string& text, const std::string& key);
+
 struct RunOptions {
   std::optional<behaviours::Policy> policy;      ///< default: the mission's
   std::optional<int> agents;                     ///< total vehicles; extras placed automatically
@@ -28,6 +38,11 @@ struct RunOptions {
   std::optional<double> latency_s;  ///< comms latency
   std::optional<double> wind_mps;   ///< mean wind speed (gust std = 0.14 x mean when set)
   double sample_period_s = 0.5;     ///< track sampling for the metrics
+  /// Ground commands to send, in any order (each gets a command id if it has none).
+  std::vector<ScheduledCommand> commands;
+  /// Run to the mission's duration even after the leader finished its route (to watch a
+  /// return home, say).
+  bool run_full_duration = false;
   /// Also record every vehicle's decisions at each sample (RunResult::decisions).
   bool record_decisions = false;
   /// Called now and then with the fraction of the mission done (for a progress bar).
