@@ -62,7 +62,7 @@ add_library(convoy_dds dds/src/dds_options.cpp dds/src/qos_library.cpp dds/src/p
 target_include_directories(convoy_dds PUBLIC dds/include)
 target_link_libraries(convoy_dds PUBLIC convoy_idl convoy_agent convoy_fleet convoy_common fastrtps
                                  fastcdr PRIVATE CLI11::CLI11)
-target_compile_definitions(convoy_dds PRIVATE CONVOY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 convoy_warnings(convoy_dds)
 
 add_executable(convoy_agent_main tools/convoy_agent.cpp)

@@ -1,6 +1,7 @@
 # The ground station: fleet log, its report, the live status board (pure), the DDS node, and
 # the convoy_gs console.
-add_library(convoy_gs_core src/fleet_log.cpp src/log_report.cpp src/status_board.cpp)
+add_library(convoy_gs_core src/fleet_log.cpp src/log_report.cpp src/status_board.cpp
+                           src/command_tracker.cpp)
 target_include_directories(convoy_gs_core PUBLIC include)
 target_link_libraries(convoy_gs_core PUBLIC convoy_proto convoy_runner convoy_fleet convoy_common
                                      PRIVATE fmt::fmt)

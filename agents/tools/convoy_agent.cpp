@@ -9,6 +9,7 @@
 #include <exception>
 #include <string>
 
+#include "convoy/common/data_files.h"
 #include "convoy/common/process_cpu.h"
 #include "convoy/common/shutdown.h"
 #include "convoy/dds/dds_fleet_port.h"
@@ -30,7 +31,7 @@ convoy::behaviours::Policy policy_of(const std::string& name) {
 int main(int argc, char** argv) {
   CLI::App app{"One convoy vehicle as a DDS participant"};
   std::string name;
-  std::string mission_path = "missions/stress_circuit.pbtxt";
+  std::string mission_path = convoy::find_data_file("missions/stress_circuit.pbtxt");
   std::string policy;
   bool verbose = false;
   int agents = 0;

@@ -19,6 +19,16 @@ std::vector<std::string> gs_roles() {
           dds::kRoleSimClock};
 }
 
+std::set<std::string> vehicles_reading(const dds::DiscoveryTracker& discovery,
+                                       const std::string& topic) {
+  std::set<std::string> out;
+  const std::string prefix = "agent_";
+  for (const std::string& name : discovery.participants_reading(topic)) {
+    if (name.rfind(prefix, 0) == 0) out.insert(name.substr(prefix.size()));
+  }
+  return out;
+}
+
 }  // namespace
 
 GroundStation::GroundStation(const dds::DdsOptions& options)
@@ -32,12 +42,11 @@ GroundStation::GroundStation(const dds::DdsOptions& options)
       clock_(std::make_unique<dds::ClockReader>(*participant_)) {}
 
 std::set<std::string> GroundStation::vehicles_reading_tasks() const {
-  std::set<std::string> out;
-  const std::string prefix = "agent_";
-  for (const std::string& name : discovery_->participants_reading(dds::kTaskTopic)) {
-    if (name.rfind(prefix, 0) == 0) out.insert(name.substr(prefix.size()));
-  }
-  return out;
+  return vehicles_reading(*discovery_, dds::kTaskTopic);
+}
+
+std::set<std::string> GroundStation::vehicles_reading_commands() const {
+  return vehicles_reading(*discovery_, dds::kGroundCommandTopic);
 }
 
 double GroundStation::now_s(double timeout_s) {

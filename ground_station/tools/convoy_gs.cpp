@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -22,8 +23,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "convoy/common/data_files.h"
 #include "convoy/common/process_cpu.h"
 #include "convoy/common/shutdown.h"
+#include "convoy/gs/command_tracker.h"
 #include "convoy/gs/fleet_log.h"
 #include "convoy/gs/ground_station.h"
 #include "convoy/gs/log_report.h"
@@ -37,7 +40,7 @@ using convoy::gs::GroundStation;
 
 struct Settings {
   convoy::dds::DdsOptions dds;
-  std::string mission_path = "missions/stress_circuit.pbtxt";
+  std::string mission_path = convoy::find_data_file("missions/stress_circuit.pbtxt");
   int agents = 0;
   std::string policy;
 };
@@ -61,6 +64,10 @@ struct LogArgs {
   bool until_complete = false;
   double duration_s = -1.0;
   double grace_s = 3.0;
+};
+struct CommandArgs {
+  std::string vehicle;  ///< empty: every vehicle
+  double ack_timeout_s = 5.0;
 };
 struct ReportArgs {
   std::string file;
@@ -313,17 +320,87 @@ int dump(const ReportArgs& a) {
   return 0;
 }
 
-int ground_command(Station& station, convoy::fleet::GroundCommandKind kind) {
+// Sends a halt, resume or return to one vehicle or all, re-sending it (same id) until every
+// vehicle it is for acknowledges it in its status or a.ack_timeout_s of wall time pass. "All"
+// means the mission's vehicles and any other vehicle heard. Prints who acknowledged and who
+// did not; exit 1 if anyone did not, 2 for a vehicle that is neither in the mission nor heard.
+int ground_command(Station& station, const Settings& s, convoy::fleet::GroundCommandKind kind,
+                   const CommandArgs& a) {
+  using Clock = std::chrono::steady_clock;
+  const char* name = convoy::fleet::to_string(kind);
+  const auto m = mission_of(s);
   GroundStation& gs = station.get();
+  std::set<std::string> mission_vehicles;
+  for (const auto& v : m.vehicles) mission_vehicles.insert(v.name);
+
+  // Listen until the vehicles it is for are heard and their command readers discovered (a
+  // volatile command sent earlier would not reach them), at most a few seconds.
+  convoy::gs::StatusBoard board;
+  const auto heard_all = [&](const std::set<std::string>& want) {
+    const auto reading = gs.vehicles_reading_commands();
+    const auto names = board.names();
+    for (const std::string& v : want) {
+      if (reading.count(v) == 0 || std::find(names.begin(), names.end(), v) == names.end()) {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::set<std::string> expected;
+  if (!a.vehicle.empty()) {
+    expected.insert(a.vehicle);
+  } else {
+    expected = mission_vehicles;
+  }
+  const auto listen_until = Clock::now() + std::chrono::milliseconds(3000);
+  do {
+    for (const auto& msg : gs.poll(0.05)) board.update(msg);
+  } while (!convoy::shutdown_requested() && Clock::now() < listen_until && !heard_all(expected));
+  const auto names = board.names();
+  if (a.vehicle.empty()) {
+    expected.insert(names.begin(), names.end());
+  } else if (mission_vehicles.count(a.vehicle) == 0 &&
+             std::find(names.begin(), names.end(), a.vehicle) == names.end()) {
+    std::string heard;
+    for (const auto& n : names) heard += (heard.empty() ? "" : ", ") + n;
+    std::fprintf(stderr,
+                 "convoy_gs: %s: --vehicle '%s' is not a vehicle of %s and is not heard on "
+                 "fleet domain %d (heard: %s)\n",
+                 name, a.vehicle.c_str(), s.mission_path.c_str(), gs.fleet_domain(),
+                 heard.empty() ? "none" : heard.c_str());
+    return 2;
+  }
+
   convoy::fleet::GroundCommand c;
   c.kind = kind;
   c.stamp_s = gs.now_s();
-  // Give discovery a moment so the command reaches every vehicle, then wait for the acks.
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  gs.publish(c);
-  gs.flush(3.0);
-  std::printf("%s sent at t = %.1f s\n",
-              kind == convoy::fleet::GroundCommandKind::kHalt ? "halt" : "resume", c.stamp_s);
+  c.command_id = convoy::gs::new_command_id();
+  c.vehicle = a.vehicle;
+  convoy::gs::CommandTracker tracker(c, expected);
+  const auto start = Clock::now();
+  const auto seconds = [&start] {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  while (!convoy::shutdown_requested() && !tracker.complete() && seconds() < a.ack_timeout_s) {
+    if (tracker.send_due(seconds())) gs.publish(tracker.command());
+    for (const auto& msg : gs.poll(0.05)) tracker.update(msg);
+  }
+  const auto join = [](const auto& list) {
+    std::string out;
+    for (const auto& v : list) out += (out.empty() ? "" : ", ") + v;
+    return out;
+  };
+  const std::string target = a.vehicle.empty() ? "every vehicle" : a.vehicle;
+  std::printf("%s (id %u) to %s at t = %.1f s: acknowledged by %s in %.2f s (%d sends)\n", name,
+              c.command_id, target.c_str(), c.stamp_s,
+              tracker.acknowledged().empty() ? "none" : join(tracker.acknowledged()).c_str(),
+              seconds(), tracker.sends());
+  if (!tracker.complete()) {
+    std::printf("%s NOT acknowledged by %s within %.1f s\n", name, join(tracker.missing()).c_str(),
+                a.ack_timeout_s);
+    std::fflush(stdout);
+    return 1;
+  }
   return 0;
 }
 
@@ -379,8 +456,18 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
   rp->add_option("--out", ra.out, "directory for CSV time series and plots");
   auto* dp = app.add_subcommand("dump", "print a fleet log, one record per line");
   dp->add_option("file", ra.file, "fleet log")->required();
-  auto* halt = app.add_subcommand("halt", "all-stop every vehicle");
-  auto* resume = app.add_subcommand("resume", "let every vehicle go on");
+  CommandArgs ca;
+  auto* halt = app.add_subcommand("halt", "all-stop every vehicle (or one), keeping the convoy");
+  auto* resume = app.add_subcommand("resume", "let every halted vehicle (or one) go on");
+  auto* ret = app.add_subcommand(
+      "return", "every vehicle (or one) leaves the convoy, drives to its home point and holds");
+  for (CLI::App* c : {halt, resume, ret}) {
+    c->add_option("--vehicle", ca.vehicle, "only this vehicle (default: every vehicle)");
+    c->add_option("--ack-timeout-s", ca.ack_timeout_s,
+                  "wall seconds to wait for every vehicle's acknowledgement")
+        ->capture_default_str()
+        ->check(CLI::Range(0.1, 600.0));
+  }
   CLI::App* con = nullptr;
   if (!interactive) con = app.add_subcommand("console", "interactive prompt for these commands");
   try {
@@ -406,8 +493,9 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
   if (*lg) return log_fleet(station, s, la);
   if (*rp) return report(ra);
   if (*dp) return dump(ra);
-  if (*halt) return ground_command(station, convoy::fleet::GroundCommandKind::kHalt);
-  if (*resume) return ground_command(station, convoy::fleet::GroundCommandKind::kResume);
+  if (*halt) return ground_command(station, s, convoy::fleet::GroundCommandKind::kHalt, ca);
+  if (*resume) return ground_command(station, s, convoy::fleet::GroundCommandKind::kResume, ca);
+  if (*ret) return ground_command(station, s, convoy::fleet::GroundCommandKind::kReturn, ca);
   if (con != nullptr && *con) return console(station, s);
   return 2;
 }
@@ -443,7 +531,8 @@ std::vector<std::string> split_words(const std::string& line) {
 int console(Station& station, Settings& s) {
   std::printf(
       "convoy_gs console (fleet domain %d). Commands: task waypoint|convoy, status, log, report,\n"
-      "halt, resume; 'help', 'history', 'quit'. Ctrl-C interrupts a running command.\n",
+      "dump, halt, resume, return [--vehicle NAME]; 'help', 'history', 'quit'. Ctrl-C interrupts\n"
+      "a running command.\n",
       s.dds.fleet_domain());
   using_history();
   while (true) {
@@ -459,6 +548,15 @@ int console(Station& station, Settings& s) {
       for (int i = 1; i <= history_length; ++i) {
         if (HIST_ENTRY* e = history_get(history_base + i - 1)) std::printf("%4d  %s\n", i, e->line);
       }
+      continue;
+    }
+    static const std::set<std::string> kCommands{"task", "status", "log",    "report",
+                                                 "dump", "halt",   "resume", "return"};
+    if (words[0] != "help" && kCommands.count(words[0]) == 0) {
+      std::fprintf(stderr,
+                   "convoy_gs: unknown command '%s' (commands: task, status, log, report, dump, "
+                   "halt, resume, return, help, history, quit)\n",
+                   words[0].c_str());
       continue;
     }
     std::vector<std::string> args{"convoy_gs"};

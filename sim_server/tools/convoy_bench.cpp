@@ -17,6 +17,7 @@
 #include <fmt/os.h>
 #include <nlohmann/json.hpp>
 
+#include "convoy/common/data_files.h"
 #include "convoy/mission/mission_loader.h"
 #include "convoy/runner/convoy_run.h"
 #include "convoy/runner/run_report.h"
@@ -37,7 +38,7 @@ std::vector<Policy> policies_of(const std::string& name) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Deterministic convoy runner: a whole mission in one process on a virtual clock"};
-  std::string mission_path = "missions/stress_circuit.pbtxt";
+  std::string mission_path = convoy::find_data_file("missions/stress_circuit.pbtxt");
   std::string policy = "all";
   int agents = 0;
   std::string waypoints;

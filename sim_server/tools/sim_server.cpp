@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "convoy/common/data_files.h"
 #include "convoy/common/process_cpu.h"
 #include "convoy/common/shutdown.h"
 #include "convoy/dds/participant.h"
@@ -28,7 +29,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Sim server: the Heron hulls of a mission on one clock, over DDS"};
-  std::string mission_path = "missions/stress_circuit.pbtxt";
+  std::string mission_path = convoy::find_data_file("missions/stress_circuit.pbtxt");
   double warp = 10.0;
   double duration_s = -1.0;
   double stale_s = 1.0;

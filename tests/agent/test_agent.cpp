@@ -151,10 +151,15 @@ TEST(Agent, WinsTheWaypointTaskAndLeadsThenHaltStopsIt) {
   EXPECT_EQ(cmd.right_pct, 0.0);
   gs.publish(fleet::GroundCommand{
       .kind = fleet::GroundCommandKind::kResume, .stamp_s = 3.2, .command_id = 2, .vehicle = {}});
-  bus.advance_to(3.2);
-  nav.stamp_s = 3.2;
-  a.tick(3.2, nav);
+  for (int i = 32; i <= 40; ++i) {  // the speed PID builds thrust up again from zero
+    const double t = 0.1 * i;
+    nav.stamp_s = t;
+    bus.advance_to(t);
+    cmd = a.tick(t, nav);
+  }
   EXPECT_FALSE(a.snapshot().halted);
+  EXPECT_GT(cmd.left_pct + cmd.right_pct, 0.0);  // driving again
+  EXPECT_EQ(a.snapshot().last_command_id, 2u);
 }
 
 // A fleet port that also passes on "vehicle lost" signals, as the DDS port does from
@@ -271,6 +276,160 @@ TEST(Agent, StatusCountsThePeersItHears) {
   }
   EXPECT_EQ(heard["a"], 1);
   EXPECT_EQ(heard["b"], 1);
+}
+
+fleet::GroundCommand command(fleet::GroundCommandKind kind, std::uint32_t id,
+                             std::string vehicle = {}) {
+  fleet::GroundCommand c;
+  c.kind = kind;
+  c.command_id = id;
+  c.vehicle = std::move(vehicle);
+  return c;
+}
+
+std::map<std::string, fleet::ConvoyStatus> latest_statuses(fleet::FleetPort& port) {
+  std::map<std::string, fleet::ConvoyStatus> out;
+  for (const auto& m : port.take_inbox()) {
+    if (const auto* st = std::get_if<fleet::ConvoyStatus>(&m)) out[st->vehicle] = *st;
+  }
+  return out;
+}
+
+TEST(Agent, EachCommandIdIsAppliedOnceSoALateCopyOfAHaltCannotUndoAResume) {
+  Trio trio;
+  fleet::FleetPort& op = trio.bus.connect("op");
+  op.publish(command(fleet::GroundCommandKind::kHalt, 7));
+  trio.run(0.3, {true, true, true});
+  for (const auto& a : trio.agents) EXPECT_TRUE(a->snapshot().halted) << a->name();
+  op.publish(command(fleet::GroundCommandKind::kResume, 8));
+  trio.run(0.3, {true, true, true});
+  op.publish(command(fleet::GroundCommandKind::kHalt, 7));  // re-sent copy, arriving late
+  trio.run(0.3, {true, true, true});
+  for (const auto& a : trio.agents) {
+    EXPECT_FALSE(a->snapshot().halted) << a->name();
+    EXPECT_EQ(a->snapshot().last_command_id, 8u) << a->name();
+  }
+}
+
+TEST(Agent, ACommandForOneVehicleLeavesTheOthersAlone) {
+  Trio trio;
+  fleet::FleetPort& op = trio.bus.connect("op");
+  op.publish(command(fleet::GroundCommandKind::kHalt, 9, "b"));
+  trio.run(0.3, {true, true, true});
+  EXPECT_FALSE(trio.agents[0]->snapshot().halted);
+  EXPECT_TRUE(trio.agents[1]->snapshot().halted);
+  EXPECT_FALSE(trio.agents[2]->snapshot().halted);
+  EXPECT_EQ(trio.agents[0]->snapshot().last_command_id, 0u);  // not applied: not acknowledged
+  EXPECT_EQ(trio.agents[1]->snapshot().last_command_id, 9u);
+}
+
+TEST(Agent, TheStatusRightAfterACommandAcknowledgesIt) {
+  Trio trio;
+  fleet::FleetPort& op = trio.bus.connect("op");
+  trio.run(1.05, {true, true, true});
+  op.take_inbox();
+  op.publish(command(fleet::GroundCommandKind::kHalt, 11));
+  trio.run(0.25, {true, true, true});  // well inside the 1 s status period
+  const auto st = latest_statuses(op);
+  ASSERT_EQ(st.size(), 3u);
+  for (const auto& [name, s] : st) {
+    EXPECT_EQ(s.last_command_id, 11u) << name;
+    EXPECT_TRUE(s.halted) << name;
+  }
+}
+
+TEST(Agent, AReturnedVehicleLeavesTheChainAndTheOneBehindFollowsTheOneAhead) {
+  Trio trio;
+  fleet::FleetPort& op = trio.bus.connect("op");
+  op.publish(command(fleet::GroundCommandKind::kReturn, 12, "b"));
+  trio.run(0.3, {true, true, true});
+  const Agent& b = *trio.agents[1];
+  EXPECT_EQ(b.snapshot().role, Role::kReturning);
+  EXPECT_EQ(trio.agents[2]->snapshot().target, "a");
+  EXPECT_EQ(trio.agents[2]->snapshot().rank, 1);
+  EXPECT_EQ(trio.agents[0]->snapshot().follower, "c");
+  EXPECT_TRUE(b.lost_peers().empty());
+  EXPECT_TRUE(trio.agents[2]->lost_peers().empty());  // still there, still avoided
+  // b drives home (where it first had navigation: where it is now), so it is home at once,
+  // holding with zero thrust; it bids on nothing.
+  trio.run(1.0, {true, true, true});
+  EXPECT_EQ(b.snapshot().activity, fleet::Activity::kHome);
+  EXPECT_EQ(b.snapshot().frontseat.thrusters.left_pct, 0.0);
+  EXPECT_EQ(trio.agents[0]->auction().chain(), (std::vector<std::string>{"a", "c"}));
+}
+
+TEST(Agent, AVehicleSeenReturningLeavesTheChainEvenIfTheCommandWasMissed) {
+  Trio trio;
+  fleet::FleetPort& radio = trio.bus.connect("radio");
+  // b's node report says it is returning (the command to b was lost on the way to c).
+  radio.publish(fleet::NodeReport{"b", 0.0, 30.0, 0.0, 0.0, 100.0, "returning"});
+  trio.run(0.3, {true, false, true});
+  EXPECT_EQ(trio.agents[2]->snapshot().target, "a");
+  EXPECT_EQ(trio.agents[0]->snapshot().follower, "c");
+}
+
+TEST(Agent, AReturningVehicleDrivesHomeAndDrivesBackWhenItDrifts) {
+  Trio trio;
+  AgentParams p = params("d");
+  p.return_home.home = Point2{0.0, 0.0};
+  fleet::FleetPort& port = trio.bus.connect("d");
+  Agent d(p, port);
+  NavInput nav;
+  nav.x_m = 30.0;
+  nav.y_m = 0.0;
+  nav.heading_deg = 270.0;
+  fleet::FleetPort& op = trio.bus.connect("op");
+  op.publish(command(fleet::GroundCommandKind::kReturn, 13, "d"));
+  trio.bus.advance_to(trio.t);
+  nav.stamp_s = trio.t;
+  d.tick(trio.t, nav);
+  EXPECT_EQ(d.snapshot().activity, fleet::Activity::kReturning);
+  for (double t = trio.t + 0.1; t < trio.t + 3.0; t += 0.1) {
+    nav.stamp_s = t;
+    d.tick(t, nav);
+  }
+  EXPECT_NEAR(d.snapshot().decision.course_deg, 270.0, 5.0);  // heading home, to the west
+  EXPECT_GT(d.snapshot().frontseat.thrusters.left_pct, 0.0);
+  nav.x_m = 1.0;  // arrived
+  for (double t = trio.t + 3.0; t < trio.t + 4.0; t += 0.1) {
+    nav.stamp_s = t;
+    d.tick(t, nav);
+  }
+  EXPECT_EQ(d.snapshot().activity, fleet::Activity::kHome);
+  EXPECT_EQ(d.snapshot().frontseat.thrusters.right_pct, 0.0);
+  nav.x_m = 8.0;  // drifted beyond the 5 m hold radius
+  for (double t = trio.t + 4.0; t < trio.t + 5.0; t += 0.1) {
+    nav.stamp_s = t;
+    d.tick(t, nav);
+  }
+  EXPECT_EQ(d.snapshot().activity, fleet::Activity::kReturning);
+}
+
+TEST(Agent, AFollowerIsJoiningAndNotInRangeUntilItReachesItsTargetsTrail) {
+  Trio trio;
+  fleet::FleetPort& op = trio.bus.connect("op");
+  trio.run(1.5, {true, true, true});
+  // b sits 10 m behind a, 3 m off r_d, and has not yet reached a's trail (a's first point).
+  fleet::ConvoyStatus b = latest_statuses(op).at("b");
+  EXPECT_EQ(b.activity, fleet::Activity::kJoining);
+  EXPECT_LE(std::abs(b.range_error_m), 4.0);
+  EXPECT_FALSE(b.in_range);
+  trio.navs[1].y_m = 39.0;  // at a's first point: captured, on the trail
+  trio.run(1.5, {true, true, true});
+  b = latest_statuses(op).at("b");
+  EXPECT_EQ(b.activity, fleet::Activity::kConvoying);
+}
+
+TEST(AgentParams, ReturnRadiiMustNest) {
+  AgentParams p = params("abe");
+  p.return_home.hold_radius_m = 1.0;
+  try {
+    p.validate();
+    ADD_FAILURE() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "agent.return.hold_radius_m = 1: must be larger than agent.return.arrive_radius_m");
+  }
 }
 
 TEST(AgentParams, BadNameThrowsWithTheQuotedValue) {

@@ -1,5 +1,7 @@
 #include "convoy/dds/qos_library.h"
 
+#include "convoy/common/data_files.h"
+
 #include <unistd.h>
 
 #include <cstdlib>
@@ -42,17 +44,9 @@ std::set<std::string> g_loaded;
 }  // namespace
 
 std::string default_qos_file() {
+  const std::string path = find_data_file("qos/convoy_qos.xml");
   std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    for (const char* rel : {"../../qos/convoy_qos.xml", "../qos/convoy_qos.xml"}) {
-      const fs::path p = exe.parent_path() / rel;
-      if (fs::exists(p, ec)) return fs::weakly_canonical(p, ec).string();
-    }
-  }
-  const fs::path src = fs::path(CONVOY_SOURCE_DIR) / "qos" / "convoy_qos.xml";
-  if (fs::exists(src, ec)) return src.string();
-  return {};
+  return fs::is_regular_file(path, ec) ? path : std::string();
 }
 
 void DdsOptions::validate() const {

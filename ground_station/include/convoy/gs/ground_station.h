@@ -34,6 +34,8 @@ class GroundStation {
   /// Vehicles (fleet participants "agent_<name>") whose task reader this node has discovered,
   /// so that a task it posts now reaches them.
   std::set<std::string> vehicles_reading_tasks() const;
+  /// Vehicles whose ground-command reader this node has discovered.
+  std::set<std::string> vehicles_reading_commands() const;
   /// The sim server's time warp, from its clock (1 until a clock sample arrived).
   double warp() const { return clock_->warp(); }
 

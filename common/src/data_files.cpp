@@ -1,0 +1,24 @@
+#include "convoy/common/data_files.h"
+
+#include <filesystem>
+
+namespace convoy {
+
+std::string find_data_file(std::string_view relative) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path rel(relative);
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path bin = exe.parent_path();
+    for (const fs::path& p :
+         {bin / ".." / ".." / rel, bin / ".." / "share" / "convoy" / rel, bin / ".." / rel}) {
+      if (fs::is_regular_file(p, ec)) return fs::weakly_canonical(p, ec).string();
+    }
+  }
+  const fs::path src = fs::path(CONVOY_SOURCE_DIR) / rel;
+  if (fs::is_regular_file(src, ec)) return src.string();
+  return std::string(relative);
+}
+
+}  // namespace convoy
