@@ -59,6 +59,8 @@ pb::FleetRecord to_record(const fleet::FleetMessage& message, double received_si
           p->set_speed_mps(m.speed_mps);
           p->set_target(m.target);
           for (const auto& c : m.chain) p->add_chain(c);
+          p->set_target_x_m(m.target_x_m);
+          p->set_target_y_m(m.target_y_m);
         } else if constexpr (std::is_same_v<T, fleet::Bid>) {
           auto* p = r.mutable_bid();
           p->set_task_id(m.task_id);
@@ -130,6 +132,8 @@ bool from_record(const pb::FleetRecord& r, fleet::FleetMessage& out) {
       t.speed_mps = p.speed_mps();
       t.target = p.target();
       t.chain.assign(p.chain().begin(), p.chain().end());
+      t.target_x_m = p.target_x_m();
+      t.target_y_m = p.target_y_m();
       out = t;
       return true;
     }

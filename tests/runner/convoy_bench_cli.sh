@@ -25,13 +25,22 @@ grep -q '"convoy_formed":true' "$tmp/a.json" || fail "convoy did not form"
   --out "$tmp/out_dir" > /dev/null 2> "$tmp/out_err" || fail "--out run failed: $(cat "$tmp/out_err")"
 dec="$tmp/out_dir/decisions_pd.csv"
 [ -s "$dec" ] || fail "no decisions_pd.csv"
-head -1 "$dec" | grep -q '^t_s,vehicle,role,target,rank,follow_valid,queue_length,' \
+head -1 "$dec" | grep -q '^t_s,vehicle,role,activity,halted,target,rank,follow_valid,queue_length,' \
   || fail "decisions header: $(head -1 "$dec")"
 tracks_rows=$(($(wc -l < "$tmp/out_dir/tracks_pd.csv") - 1))
 dec_rows=$(($(wc -l < "$dec") - 1))
 [ "$dec_rows" -eq "$tracks_rows" ] || fail "decisions rows $dec_rows, tracks rows $tracks_rows"
-grep -q ',cal,leader,' "$dec" || fail "no leader row in decisions"
-grep -q ',follower,cal,1,1,' "$dec" || fail "no follower of cal in decisions"
+grep -q ',cal,leader,leading,0,' "$dec" || fail "no leader row in decisions"
+grep -q ',follower,convoying,0,cal,1,1,' "$dec" || fail "no convoying follower of cal in decisions"
+grep -q ',follower,joining,0,' "$dec" || fail "no joining follower in decisions"
+
+# --command: ground commands at sim times, to all or one vehicle; the run lasts the mission.
+"$bench" --mission "$src/missions/stress_circuit.pbtxt" --policy pd --laps 1 --json \
+  --command halt@100:eve --command resume@130:eve --out "$tmp/cmd_dir" > /dev/null \
+  2> "$tmp/cmd_err" || fail "--command run failed: $(cat "$tmp/cmd_err")"
+grep -q '^110.00,eve,follower,[a-z]*,1,' "$tmp/cmd_dir/decisions_pd.csv" || fail "eve not halted at 110 s"
+grep -q '^110.00,cal,leader,leading,0,' "$tmp/cmd_dir/decisions_pd.csv" || fail "cal halted at 110 s"
+grep -q '^140.00,eve,follower,[a-z]*,0,' "$tmp/cmd_dir/decisions_pd.csv" || fail "eve still halted at 140 s"
 
 expect_error() {  # expect_error PATTERN ARGS...: non-zero exit, one stderr line matching
   local pattern="$1"; shift
@@ -40,6 +49,9 @@ expect_error() {  # expect_error PATTERN ARGS...: non-zero exit, one stderr line
   grep -q -- "$pattern" "$tmp/err" || fail "no '$pattern' for: $* -> $(cat "$tmp/err")"
 }
 expect_error "--policy" --policy fastest
+expect_error '--command = "stop@3": unknown command "stop"' --command stop@3
+expect_error '--command = "halt@x": time "x"' --command halt@x
+expect_error '--command = "halt@3:a b": vehicle' --command "halt@3:a b"
 expect_error "--loss" --loss 2
 expect_error "missing.pbtxt: cannot open" --mission "$tmp/missing.pbtxt"
 printf 'vehicle { name: "a" }\nvehicle { name: "b" x_m: 5 }\ncircuit_points: "0,0:10,0"\nlaps: 0\n' > "$tmp/bad.pbtxt"

@@ -4,8 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
 
+#include "convoy/common/data_files.h"
 #include "convoy/common/validation.h"
+#include "convoy/mission/mission_loader.h"
 
 namespace convoy::runner {
 namespace {
@@ -148,6 +153,173 @@ TEST(ConvoyRun, BadOptionsThrowNamingTheKey) {
     ADD_FAILURE() << "no throw";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("comms.drop_fraction = 1.5"), std::string::npos);
+  }
+}
+
+// The shipped stress circuit, one lap, run for duration_s whatever the leader does.
+mission::MissionConfig stress_circuit(double duration_s) {
+  mission::MissionConfig m = mission::load_mission(find_data_file("missions/stress_circuit.pbtxt"));
+  m.waypoint.laps = 1;
+  m.duration_s = duration_s;
+  return m;
+}
+
+ScheduledCommand at(double t_s, fleet::GroundCommandKind kind, const std::string& vehicle = {}) {
+  ScheduledCommand c;
+  c.at_s = t_s;
+  c.command.kind = kind;
+  c.command.vehicle = vehicle;
+  return c;
+}
+
+// Decisions by sample time.
+std::map<double, std::vector<DecisionSample>> by_time(const RunResult& r) {
+  std::map<double, std::vector<DecisionSample>> out;
+  for (const DecisionSample& d : r.decisions) out[d.t_s].push_back(d);
+  return out;
+}
+
+// The first sample time >= from_s at which every follower convoys on its target's trail within
+// tolerance_m of r_d, all at once.
+std::optional<double> all_in_range_from(const RunResult& r, double from_s, double tolerance_m) {
+  for (const auto& [t, samples] : by_time(r)) {
+    if (t < from_s) continue;
+    bool all = true;
+    int followers = 0;
+    for (const DecisionSample& d : samples) {
+      if (d.role == agent::Role::kLeader || d.role == agent::Role::kReturning) continue;
+      ++followers;
+      all &= d.role == agent::Role::kFollower && d.activity == fleet::Activity::kConvoying &&
+             std::abs(d.range_error_m) <= tolerance_m;
+    }
+    if (all && followers > 0) return t;
+  }
+  return std::nullopt;
+}
+
+// Largest hull speed over samples in [from_s, to_s].
+double max_speed_mps(const RunResult& r, double from_s, double to_s) {
+  double top = 0.0;
+  for (const auto& track : r.tracks) {
+    for (const auto& s : track.samples) {
+      if (s.t_s >= from_s && s.t_s <= to_s) top = std::max(top, s.speed_mps);
+    }
+  }
+  return top;
+}
+
+// Smallest distance between two hulls over samples at or after from_s.
+double min_separation_m(const RunResult& r, double from_s) {
+  double least = 1e9;
+  for (std::size_t i = 0; i < r.tracks.size(); ++i) {
+    for (std::size_t j = i + 1; j < r.tracks.size(); ++j) {
+      const auto& a = r.tracks[i].samples;
+      const auto& b = r.tracks[j].samples;
+      for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+        if (a[k].t_s < from_s) continue;
+        least = std::min(least, std::hypot(a[k].x_m - b[k].x_m, a[k].y_m - b[k].y_m));
+      }
+    }
+  }
+  return least;
+}
+
+// Halts of different lengths, during formation and after it: the fleet stops, and after the
+// resume the convoy is whole again, every follower in range at once, within 90 s; a halt
+// before the convoy had formed for the first time only postpones the rest of the formation.
+TEST(ConvoyRun, AfterAHaltOfAnyLengthResumeReformsTheConvoy) {
+  RunOptions plain;
+  plain.record_decisions = true;
+  const auto formed = all_in_range_from(run_convoy(stress_circuit(400.0), plain), 0.0, 4.0);
+  ASSERT_TRUE(formed.has_value());
+  struct Case {
+    double halt_s;
+    double length_s;
+  };
+  for (const Case c : {Case{20.0, 60.0}, Case{43.5, 33.0}, Case{43.5, 60.0}, Case{120.0, 60.0},
+                       Case{60.0, 300.0}}) {
+    SCOPED_TRACE("halt at " + std::to_string(c.halt_s) + " s for " + std::to_string(c.length_s) +
+                 " s");
+    const double resume_s = c.halt_s + c.length_s;
+    RunOptions o;
+    o.commands = {at(c.halt_s, fleet::GroundCommandKind::kHalt),
+                  at(resume_s, fleet::GroundCommandKind::kResume)};
+    o.run_full_duration = true;
+    o.record_decisions = true;
+    const RunResult r = run_convoy(stress_circuit(resume_s + 150.0), o);
+    EXPECT_LT(max_speed_mps(r, c.halt_s + 5.0, resume_s), 0.1);
+    const auto back = all_in_range_from(r, resume_s, 4.0);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_LE(*back - resume_s, std::max(90.0, *formed - c.halt_s + 15.0));
+    EXPECT_EQ(r.metrics.collisions, 0);
+  }
+}
+
+TEST(ConvoyRun, HaltingOneVehicleStopsOnlyIt) {
+  RunOptions o;
+  o.commands = {at(150.0, fleet::GroundCommandKind::kHalt, "cal")};  // the leader
+  o.run_full_duration = true;
+  o.record_decisions = true;
+  const RunResult r = run_convoy(stress_circuit(200.0), o);
+  for (const auto& [t, samples] : by_time(r)) {
+    if (t < 151.0) continue;
+    for (const DecisionSample& d : samples) EXPECT_EQ(d.halted, d.vehicle == "cal") << t;
+  }
+  // The followers close up behind it and stop short of their targets: no collision.
+  EXPECT_EQ(r.metrics.collisions, 0);
+}
+
+TEST(ConvoyRun, ReturnSendsEveryVehicleHomeWithoutCollision) {
+  const mission::MissionConfig m = stress_circuit(450.0);
+  RunOptions o;
+  o.commands = {at(150.0, fleet::GroundCommandKind::kReturn)};
+  o.run_full_duration = true;
+  o.record_decisions = true;
+  const RunResult r = run_convoy(m, o);
+  const auto samples = by_time(r);
+  const auto& last = samples.rbegin()->second;
+  ASSERT_EQ(last.size(), m.vehicles.size());
+  for (const DecisionSample& d : last) EXPECT_EQ(d.activity, fleet::Activity::kHome) << d.vehicle;
+  for (const auto& track : r.tracks) {
+    const auto start = std::find_if(m.vehicles.begin(), m.vehicles.end(),
+                                    [&](const auto& v) { return v.name == track.name; });
+    ASSERT_NE(start, m.vehicles.end());
+    const auto& end = track.samples.back();
+    EXPECT_LE(std::hypot(end.x_m - start->x_m, end.y_m - start->y_m), 5.0) << track.name;
+    EXPECT_LT(end.speed_mps, 0.1) << track.name;
+  }
+  EXPECT_GE(min_separation_m(r, 150.0), 2.0);
+}
+
+TEST(ConvoyRun, ReturningOneVehicleClosesTheConvoyBehindIt) {
+  RunOptions o;
+  o.commands = {at(200.0, fleet::GroundCommandKind::kReturn, "deb")};  // k = 2
+  o.run_full_duration = true;
+  o.record_decisions = true;
+  const RunResult r = run_convoy(stress_circuit(450.0), o);
+  const auto back = all_in_range_from(r, 200.0 + 10.0, 4.0);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_LE(*back - 200.0, 90.0);
+  const auto& last = by_time(r).rbegin()->second;
+  for (const DecisionSample& d : last) {
+    if (d.vehicle == "deb") {
+      EXPECT_EQ(d.activity, fleet::Activity::kHome);
+    }
+    if (d.vehicle == "abe") {
+      EXPECT_EQ(d.target, "eve");  // deb's follower follows deb's target
+    }
+  }
+  EXPECT_EQ(r.metrics.collisions, 0);
+}
+
+TEST(ScheduledCommand, ParsesKindTimeAndVehicleAndNamesBadText) {
+  const ScheduledCommand c = parse_scheduled_command("return@12.5:ben", "--command");
+  EXPECT_EQ(c.command.kind, fleet::GroundCommandKind::kReturn);
+  EXPECT_DOUBLE_EQ(c.at_s, 12.5);
+  EXPECT_EQ(c.command.vehicle, "ben");
+  EXPECT_TRUE(parse_scheduled_command("halt@3", "--command").command.vehicle.empty());
+  for (const char* bad : {"halt", "halt@", "halt@-1", "halt@3x", "park@3", "halt@3:"}) {
+    EXPECT_THROW(parse_scheduled_command(bad, "--command"), ConfigError) << bad;
   }
 }
 

@@ -209,6 +209,8 @@ Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
   home.capture_radius_m = params_.return_home.arrive_radius_m;
   home.slip_radius_m = params_.return_home.arrive_radius_m;
   home.speed_mps = params_.return_home.speed_mps;
+  home.laps = 1;
+  home.points = {params_.return_home.home.value_or(Point2{})};  // assigned again on return
   return_home_ = helm_.add(std::make_unique<behaviours::BhvWaypoint>("return_home", home));
   return_home_->set_run_condition([this] { return role_ == Role::kReturning && !at_home_; });
   home_ = params_.return_home.home;
@@ -240,7 +242,9 @@ void Agent::apply_command(const fleet::GroundCommand& g) {
   if (g.command_id != 0) {
     if (std::find(applied_commands_.begin(), applied_commands_.end(), g.command_id) !=
         applied_commands_.end()) {
-      return;  // a re-sent copy
+      // A re-sent copy: the issuer may have missed our acknowledgement, so repeat it now.
+      if (g.command_id == last_command_id_) status_due_ = true;
+      return;
     }
     applied_commands_.push_back(g.command_id);
     if (applied_commands_.size() > kRememberedCommands) applied_commands_.pop_front();
@@ -378,6 +382,17 @@ void Agent::publish_periodic(double now_s, const NavInput& nav) {
   }
 }
 
+bool Agent::close_behind_target(const NavInput& nav) const {
+  if (role_ != Role::kFollower) return false;
+  const auto it = contacts_.find(convoy_pd_->target());
+  if (it == contacts_.end()) return false;
+  const helm::Contact& t = it->second;
+  const double off_deg =
+      wrap_deg_180(bearing_deg(t.x_m - nav.x_m, t.y_m - nav.y_m) - nav.heading_deg);
+  return std::abs(off_deg) < 90.0 &&
+         std::hypot(t.x_m - nav.x_m, t.y_m - nav.y_m) <= params_.convoy_pd.full_stop_range_m;
+}
+
 fleet::Activity Agent::activity(const NavInput& nav) {
   switch (role_) {
     case Role::kIdle: return fleet::Activity::kIdle;
@@ -465,8 +480,8 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
 
   publish_periodic(now_s, nav);
 
-  const bool stop =
-      halted_ || snapshot_.decision.all_stop || snapshot_.activity == fleet::Activity::kHome;
+  const bool stop = halted_ || snapshot_.decision.all_stop ||
+                    snapshot_.activity == fleet::Activity::kHome || close_behind_target(nav);
   frontseat_.set_nav(nav.heading_deg, nav.speed_mps, nav.stamp_s);
   frontseat_.set_helm(snapshot_.decision.course_deg, stop ? 0.0 : snapshot_.decision.speed_mps,
                       now_s);

@@ -142,6 +142,8 @@ void record_decisions(double t_s, const std::vector<std::unique_ptr<agent::Agent
     d.t_s = t_s;
     d.vehicle = a->name();
     d.role = sn.role;
+    d.activity = sn.activity;
+    d.halted = sn.halted;
     d.target = sn.target;
     d.rank = sn.rank;
     d.follow_valid = sn.role == agent::Role::kFollower && sn.follow.valid;

@@ -20,7 +20,7 @@ struct ReportOptions {
   double sample_period_s = 0.5;
 };
 
-/// Throws std::runtime_error when the log holds no waypoint task or no node report.
+/// Throws std::runtime_error when the log holds no node report.
 runner::RunResult report_from_log(const FleetLog& log, const ReportOptions& options = {});
 
 }  // namespace convoy::gs

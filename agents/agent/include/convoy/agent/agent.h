@@ -124,6 +124,9 @@ class Agent {
   void drop_from_chain(const std::string& name);
   void lose_peer(const std::string& name);
   fleet::Activity activity(const NavInput& nav);
+  /// A follower with its target ahead inside the full-stop range: zero thrust whatever the
+  /// helm says, so that avoiding someone else never pushes it into a target that stopped.
+  bool close_behind_target(const NavInput& nav) const;
   void check_silent_peers(double now_s);
   void apply(const auction::Assignment& won);
   void publish_periodic(double now_s, const NavInput& nav);

@@ -63,6 +63,8 @@ struct DecisionSample {
   double t_s = 0.0;
   std::string vehicle;
   agent::Role role = agent::Role::kIdle;
+  fleet::Activity activity = fleet::Activity::kIdle;
+  bool halted = false;
   std::string target;  ///< empty unless following
   int rank = 0;        ///< place in the convoy, 0 for the leader
   bool follow_valid = false;
