@@ -35,8 +35,32 @@ expect_error "log:" "$bin/convoy_gs" report "$tmp/junk.log"
 expect_error "fly" "$bin/convoy_gs" task fly
 expect_error "expected .waypoint. or .convoy." "$bin/convoy_gs" task
 
-# The console: help, history, quit, without touching the network.
-out="$(printf 'help\nhistory\nquit\n' | "$bin/convoy_gs" console 2>&1)"
-grep -q "task" <<<"$out" || fail "console help does not list the commands"
+expect_error "--ack-timeout-s" "$bin/convoy_gs" halt --ack-timeout-s 0
+expect_error "--vehicle" "$bin/convoy_gs" return --vehicle
+
+# Every command an operator has is listed with its options.
+help="$("$bin/convoy_gs" --help)"
+for c in "task" "status" "log" "report" "dump" "halt" "resume" "return" "console"; do
+  grep -Eq "^  $c( |$)" <<<"$help" || fail "convoy_gs --help does not list '$c'"
+done
+for c in halt resume return; do
+  h="$("$bin/convoy_gs" "$c" --help)"
+  grep -q -- "--vehicle" <<<"$h" && grep -q -- "--ack-timeout-s" <<<"$h" \
+    || fail "convoy_gs $c --help lacks --vehicle or --ack-timeout-s"
+done
+
+# Defaults found beside the executable, not in the current directory: from / the default
+# mission and QoS file are the shipped ones.
+for exe in convoy_agent convoy_gs sim_server convoy_bench; do
+  (cd / && "$bin/$exe" --help) | grep -q -- "$src/missions/stress_circuit.pbtxt\|$(cd "$bin/../.." \
+    && pwd)/missions/stress_circuit.pbtxt" || fail "$exe --help: default mission not absolute"
+done
+(cd / && "$bin/convoy_bench" --policy pd --laps 1 --json > "$tmp/from_root.json") \
+  || fail "convoy_bench from / with the default mission failed"
+
+# The console: help, history, an unknown command named, quit, without touching the network.
+out="$(printf 'help\nhistory\nfly away\nquit\n' | "$bin/convoy_gs" console 2>&1)"
+grep -q "return" <<<"$out" || fail "console help does not list the commands"
 grep -q "1  help" <<<"$out" || fail "console history does not list what was typed"
+grep -q "unknown command 'fly'" <<<"$out" || fail "console does not name an unknown command"
 echo "dds_cli: ok"
