@@ -385,7 +385,9 @@
     </data_reader>
 
     <!-- Ground commands (halt, resume, return) must arrive: reliable, a short history.
-         Volatile: a vehicle that starts later must not act on an old halt. -->
+         Volatile: a vehicle that starts later must not act on an old halt. So a copy written
+         before a reader is matched never reaches it: convoy_gs waits for the vehicles'
+         readers and re-sends the same command id until every vehicle acknowledges it. -->
     <data_writer profile_name="ground_command_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos>

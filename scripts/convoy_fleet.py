@@ -59,6 +59,21 @@ def shm_clean(keep=frozenset()):
             pass
 
 
+def leftovers(domain, shm_before):
+    """What a test on `domain` left behind: its processes still running, and the /dev/shm
+    files created since `shm_before` (shm_files() at its start) that no live process holds."""
+    procs = subprocess.run(["pgrep", "-f", "--", "--domain %d( |$)" % domain],
+                           capture_output=True, text=True).stdout.split()
+    return procs, shm_files() - set(shm_before) - shm_in_use()
+
+
+def check_clean(check, domain, shm_before):
+    """Reports leftovers() through a test's check(ok, what)."""
+    procs, shm = leftovers(domain, shm_before)
+    check(not procs, "no process outlives the test")
+    check(not shm, "no /dev/shm file left behind" + (": " + ", ".join(sorted(shm)) if shm else ""))
+
+
 class Fleet:
     def __init__(self, workdir, domain, mission=DEFAULT_MISSION, warp=10.0, agents=None,
                  vehicles=None, qos=None, qos_set=None, participant_profile=None, policy=None,

@@ -31,6 +31,15 @@ if(CLANG_FORMAT)
   set_tests_properties(clang_format_check PROPERTIES LABELS lint)
 endif()
 
+# The whole-system DDS tests are Python scripts; sanitized processes run 2-3x slower, so they
+# halve their warp.
+find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+if(CONVOY_SANITIZE)
+  set(CONVOY_TEST_WARP_SCALE 0.5)
+else()
+  set(CONVOY_TEST_WARP_SCALE 1)
+endif()
+
 add_subdirectory(metrics)
 add_subdirectory(mission)
 add_subdirectory(guardrails)

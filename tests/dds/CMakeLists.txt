@@ -14,20 +14,13 @@ convoy_warnings(inject_faults)
 
 # Whole-system runs: sim_server, agents and ground stations as separate processes over DDS
 # (loopback, domains of their own, time warp 20), one at a time.
-find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
-# Sanitized processes run 2-3x slower: half the warp keeps them inside a control period.
-if(CONVOY_SANITIZE)
-  set(warp_scale 0.5)
-else()
-  set(warp_scale 1)
-endif()
 foreach(scenario nominal faults lossy)
   add_test(NAME dds_convoy_${scenario}
            COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_convoy_dds.py ${scenario}
                    --out ${CMAKE_BINARY_DIR}/test-out/dds_${scenario})
   set_tests_properties(dds_convoy_${scenario} PROPERTIES LABELS "dds;integration" RUN_SERIAL TRUE
                        TIMEOUT 600 ENVIRONMENT
-                       "CONVOY_BIN=${CMAKE_BINARY_DIR}/bin;CONVOY_TEST_WARP_SCALE=${warp_scale}")
+                       "CONVOY_BIN=${CMAKE_BINARY_DIR}/bin;CONVOY_TEST_WARP_SCALE=${CONVOY_TEST_WARP_SCALE}")
 endforeach()
 
 # The DDS executables' command lines and bad input, without a network.

@@ -248,13 +248,7 @@ def main():
     shm_before = convoy_fleet.shm_files()
     start = time.time()
     {"nominal": nominal, "faults": faults, "lossy": lossy}[a.scenario](a.out, domain)
-    left = subprocess.run(["pgrep", "-f", "--", "--domain %d( |$)" % domain], capture_output=True,
-                          text=True).stdout.split()
-    check(not left, "no process outlives the test")
-    # Left behind = created during the test and held by no live process.
-    left_shm = convoy_fleet.shm_files() - shm_before - convoy_fleet.shm_in_use()
-    check(not left_shm, "no /dev/shm file left behind" + (": " + ", ".join(sorted(left_shm))
-                                                          if left_shm else ""))
+    convoy_fleet.check_clean(check, domain, shm_before)
     print("%s: %.0f s wall, %d failure(s)" % (a.scenario, time.time() - start, len(FAILURES)))
     return 1 if FAILURES else 0
 

@@ -7,17 +7,11 @@ convoy_test(test_command_tracker test_command_tracker.cpp convoy_gs_core convoy_
 
 # Whole-system: the ground station's commands on a live five-vehicle DDS fleet (loopback,
 # domains of their own), one at a time.
-find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
-if(CONVOY_SANITIZE)
-  set(gs_warp_scale 0.5)
-else()
-  set(gs_warp_scale 1)
-endif()
 foreach(scenario commands convoy)
   add_test(NAME gs_${scenario}
            COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_gs_commands.py ${scenario}
                    --out ${CMAKE_BINARY_DIR}/test-out/gs_${scenario})
   set_tests_properties(gs_${scenario} PROPERTIES LABELS "gs;dds;integration" RUN_SERIAL TRUE
                        TIMEOUT 900 ENVIRONMENT
-                       "CONVOY_BIN=${CMAKE_BINARY_DIR}/bin;CONVOY_TEST_WARP_SCALE=${gs_warp_scale}")
+                       "CONVOY_BIN=${CMAKE_BINARY_DIR}/bin;CONVOY_TEST_WARP_SCALE=${CONVOY_TEST_WARP_SCALE}")
 endforeach()

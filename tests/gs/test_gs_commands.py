@@ -25,7 +25,6 @@ import os
 import pty
 import re
 import select
-import subprocess
 import sys
 import time
 
@@ -322,12 +321,7 @@ def main():
     shm_before = convoy_fleet.shm_files()
     start = time.time()
     {"commands": commands, "convoy": convoy_task}[a.scenario](a.out, domain)
-    left = subprocess.run(["pgrep", "-f", "--", "--domain %d( |$)" % domain],
-                          capture_output=True, text=True).stdout.split()
-    check(not left, "no process outlives the test")
-    left_shm = convoy_fleet.shm_files() - shm_before - convoy_fleet.shm_in_use()
-    check(not left_shm, "no /dev/shm file left behind" + (": " + ", ".join(sorted(left_shm))
-                                                          if left_shm else ""))
+    convoy_fleet.check_clean(check, domain, shm_before)
     print("%s: %.0f s wall, %d failure(s)" % (a.scenario, time.time() - start, len(FAILURES)))
     return 1 if FAILURES else 0
 
