@@ -120,14 +120,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "convoy_agent %s: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f ticks=%llu "
                  "published=%llu published_bytes=%llu received=%llu rejected=%llu "
-                 "rejected_nav=%llu\n",
+                 "rejected_nav=%llu unknown_kind=%llu\n",
                  name.c_str(), first_stamp_s < 0.0 ? 0.0 : last_stamp_s - first_stamp_s, wall_s,
                  convoy::process_cpu_seconds(), static_cast<unsigned long long>(ticks),
                  static_cast<unsigned long long>(c.published),
                  static_cast<unsigned long long>(c.published_bytes),
                  static_cast<unsigned long long>(c.received),
                  static_cast<unsigned long long>(agent.rejected().total()),
-                 static_cast<unsigned long long>(link.rejected()));
+                 static_cast<unsigned long long>(link.rejected()),
+                 static_cast<unsigned long long>(c.unknown_kind));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "convoy_agent: %s\n", e.what());
     return 1;

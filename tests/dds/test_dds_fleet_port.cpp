@@ -9,6 +9,8 @@
 
 #include "convoy/dds/dds_fleet_port.h"
 #include "convoy/dds/topics.h"
+#include "convoy/dds/wire.h"
+#include "convoy_typesPubSubTypes.h"
 
 namespace convoy::dds {
 namespace {
@@ -17,6 +19,7 @@ namespace {
 constexpr int kDomainEveryKind = 151;
 constexpr int kDomainBids = 152;
 constexpr int kDomainLost = 153;
+constexpr int kDomainUnknownKind = 154;
 
 QosLibrary test_qos() {
   return QosLibrary::load(DdsOptions{}, all_roles());
@@ -154,6 +157,71 @@ TEST(DdsFleetPort, AVehicleThatLeavesIsReportedLost) {
   }
   ASSERT_EQ(lost.size(), 1u);
   EXPECT_EQ(lost[0], "abe");
+}
+
+// A command kind this build does not know (a newer ground station, or garbage) is dropped and
+// counted at the port; it is never read as some other command.
+TEST(DdsFleetPort, ACommandOfAnUnknownKindIsDroppedAndCounted) {
+  const QosLibrary qos = test_qos();
+  Participant pg(qos, kDomainUnknownKind, "test_gs");
+  Participant pa(qos, kDomainUnknownKind, "test_abe");
+  DdsFleetPort abe(pa, "abe");
+  fdds::DataWriter* w = pg.writer(
+      pg.topic<convoy_idl::GroundCommandPubSubType>(kGroundCommandTopic), kRoleGroundCommand);
+  fdds::PublicationMatchedStatus matched;
+  for (int i = 0; i < 300 && matched.current_count < 1; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    w->get_publication_matched_status(matched);
+  }
+  ASSERT_GE(matched.current_count, 1);
+  convoy_idl::GroundCommand unknown;
+  unknown.kind(static_cast<convoy_idl::GroundCommandKind>(7));
+  unknown.issuer("gs");
+  unknown.command_id(41);
+  w->write(&unknown);
+  convoy_idl::GroundCommand halt = unknown;
+  halt.kind(convoy_idl::COMMAND_HALT);
+  halt.command_id(42);
+  w->write(&halt);
+  const auto got = collect(abe, 2, 5.0);
+  ASSERT_EQ(got.size(), 1u);
+  const auto* g = std::get_if<fleet::GroundCommand>(&got[0]);
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->kind, fleet::GroundCommandKind::kHalt);
+  EXPECT_EQ(g->command_id, 42u);
+  EXPECT_EQ(abe.counters().unknown_kind, 1u);
+}
+
+TEST(Wire, GroundCommandsAndStatusesCarryIdsTargetsAndActivities) {
+  fleet::GroundCommand c;
+  c.kind = fleet::GroundCommandKind::kReturn;
+  c.command_id = 77;
+  c.vehicle = "ben";
+  c.stamp_s = 12.5;
+  const auto back = from_wire(to_wire(c, "gs"));
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->kind, fleet::GroundCommandKind::kReturn);
+  EXPECT_EQ(back->command_id, 77u);
+  EXPECT_EQ(back->vehicle, "ben");
+  EXPECT_DOUBLE_EQ(back->stamp_s, 12.5);
+
+  fleet::ConvoyStatus s;
+  s.vehicle = "ben";
+  s.activity = fleet::Activity::kJoining;
+  s.halted = true;
+  s.last_command_id = 77;
+  const auto status = from_wire(to_wire(s));
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(status->activity, fleet::Activity::kJoining);
+  EXPECT_TRUE(status->halted);
+  EXPECT_EQ(status->last_command_id, 77u);
+
+  convoy_idl::ConvoyStatus odd = to_wire(s);
+  odd.activity(static_cast<convoy_idl::Activity>(40));
+  EXPECT_FALSE(from_wire(odd).has_value());
+  convoy_idl::GroundCommand odd_command = to_wire(c, "gs");
+  odd_command.kind(static_cast<convoy_idl::GroundCommandKind>(3));
+  EXPECT_FALSE(from_wire(odd_command).has_value());
 }
 
 }  // namespace

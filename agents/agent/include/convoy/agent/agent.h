@@ -83,8 +83,7 @@ struct RejectCounters {
   std::uint64_t non_finite = 0;
   std::uint64_t out_of_range = 0;
   std::uint64_t bad_name = 0;
-  std::uint64_t unknown_kind = 0;  ///< enum values this build does not know (counted at the wire)
-  std::uint64_t total() const { return non_finite + out_of_range + bad_name + unknown_kind; }
+  std::uint64_t total() const { return non_finite + out_of_range + bad_name; }
 };
 
 struct AgentSnapshot {
