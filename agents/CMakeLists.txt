@@ -67,7 +67,7 @@ convoy_warnings(convoy_dds)
 
 add_executable(convoy_agent_main tools/convoy_agent.cpp)
 set_target_properties(convoy_agent_main PROPERTIES OUTPUT_NAME convoy_agent)
-target_link_libraries(convoy_agent_main PRIVATE convoy_dds convoy_runner convoy_mission
+target_link_libraries(convoy_agent_main PRIVATE convoy_dds convoy_mission
                                                 CLI11::CLI11)
 convoy_warnings(convoy_agent_main)
 

@@ -1,5 +1,6 @@
 # One googletest executable per unit; each asserts values, not just that code runs.
 convoy_test(test_angles common/test_angles.cpp convoy_common)
+convoy_test(test_data_files common/test_data_files.cpp convoy_common)
 convoy_test(test_validation common/test_validation.cpp convoy_common)
 convoy_test(test_seeded_rng common/test_seeded_rng.cpp convoy_common)
 

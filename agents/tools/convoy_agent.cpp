@@ -16,17 +16,7 @@
 #include "convoy/dds/topics.h"
 #include "convoy/dds/vehicle_bus.h"
 #include "convoy/mission/mission_loader.h"
-#include "convoy/runner/convoy_run.h"
-
-namespace {
-
-convoy::behaviours::Policy policy_of(const std::string& name) {
-  if (name == "baseline") return convoy::behaviours::Policy::kBaseline;
-  if (name == "pd") return convoy::behaviours::Policy::kPd;
-  return convoy::behaviours::Policy::kPdPsc;
-}
-
-}  // namespace
+#include "convoy/mission/mission_options.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"One convoy vehicle as a DDS participant"};
@@ -60,11 +50,12 @@ int main(int argc, char** argv) {
 
   try {
     convoy::install_shutdown_handlers();
-    convoy::runner::RunOptions run_options;
+    convoy::mission::MissionOptions run_options;
     if (agents > 0) run_options.agents = agents;
-    if (!policy.empty()) run_options.policy = policy_of(policy);
+    if (!policy.empty())
+      run_options.policy = convoy::behaviours::policy_from_string(policy, "--policy");
     const convoy::mission::MissionConfig m =
-        convoy::runner::apply_options(convoy::mission::load_mission(mission_path), run_options);
+        convoy::mission::apply_options(convoy::mission::load_mission(mission_path), run_options);
     bool known = false;
     for (const auto& v : m.vehicles) known |= v.name == name;
     if (!known) {
@@ -78,7 +69,7 @@ int main(int argc, char** argv) {
     convoy::dds::Participant bus(qos, dds.bus_domain(), "agent_" + name + "_bus");
     convoy::dds::DdsFleetPort port(fleet, name, convoy::dds::FleetEndpoint::kVehicle);
     convoy::dds::AgentBusLink link(bus, name);
-    convoy::agent::Agent agent(convoy::runner::agent_params_for(m, name), port);
+    convoy::agent::Agent agent(convoy::mission::agent_params_for(m, name), port);
 
     const auto wall_start = std::chrono::steady_clock::now();
     double last_stamp_s = -1.0;
@@ -120,7 +111,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "convoy_agent %s: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f ticks=%llu "
                  "published=%llu published_bytes=%llu received=%llu rejected=%llu "
-                 "rejected_nav=%llu unknown_kind=%llu\n",
+                 "rejected_nav=%llu unknown_kind=%llu write_failures=%llu\n",
                  name.c_str(), first_stamp_s < 0.0 ? 0.0 : last_stamp_s - first_stamp_s, wall_s,
                  convoy::process_cpu_seconds(), static_cast<unsigned long long>(ticks),
                  static_cast<unsigned long long>(c.published),
@@ -128,7 +119,8 @@ int main(int argc, char** argv) {
                  static_cast<unsigned long long>(c.received),
                  static_cast<unsigned long long>(agent.rejected().total()),
                  static_cast<unsigned long long>(link.rejected()),
-                 static_cast<unsigned long long>(c.unknown_kind));
+                 static_cast<unsigned long long>(c.unknown_kind),
+                 static_cast<unsigned long long>(c.write_failures));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "convoy_agent: %s\n", e.what());
     return 1;

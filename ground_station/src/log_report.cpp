@@ -12,12 +12,6 @@ namespace convoy::gs {
 
 namespace {
 
-behaviours::Policy policy_of(const std::string& name) {
-  if (name == "baseline") return behaviours::Policy::kBaseline;
-  if (name == "pd") return behaviours::Policy::kPd;
-  return behaviours::Policy::kPdPsc;
-}
-
 metrics::TrackSample interpolate(const fleet::NodeReport& a, const fleet::NodeReport& b, double t) {
   const double span = b.stamp_s - a.stamp_s;
   const double f = span > 0.0 ? std::clamp((t - a.stamp_s) / span, 0.0, 1.0) : 0.0;
@@ -63,7 +57,7 @@ runner::RunResult report_from_log(const FleetLog& log, const ReportOptions& opti
   if (end_s < 0.0) end_s = last_report_s;
 
   runner::RunResult r;
-  r.policy = policy_of(log.header.policy());
+  r.policy = behaviours::policy_from_string(log.header.policy(), "log header policy");
   r.agents = log.header.vehicles();
   r.seed = log.header.seed();
   r.ideal_range_m = log.header.ideal_range_m();

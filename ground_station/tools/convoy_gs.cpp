@@ -32,6 +32,7 @@
 #include "convoy/gs/log_report.h"
 #include "convoy/gs/status_board.h"
 #include "convoy/mission/mission_loader.h"
+#include "convoy/mission/mission_options.h"
 #include "convoy/runner/run_report.h"
 
 namespace {
@@ -90,12 +91,10 @@ class Station {
 };
 
 convoy::mission::MissionConfig mission_of(const Settings& s) {
-  convoy::runner::RunOptions o;
+  convoy::mission::MissionOptions o;
   if (s.agents > 0) o.agents = s.agents;
-  if (s.policy == "baseline") o.policy = convoy::behaviours::Policy::kBaseline;
-  if (s.policy == "pd") o.policy = convoy::behaviours::Policy::kPd;
-  if (s.policy == "pd_psc") o.policy = convoy::behaviours::Policy::kPdPsc;
-  return convoy::runner::apply_options(convoy::mission::load_mission(s.mission_path), o);
+  if (!s.policy.empty()) o.policy = convoy::behaviours::policy_from_string(s.policy, "--policy");
+  return convoy::mission::apply_options(convoy::mission::load_mission(s.mission_path), o);
 }
 
 // Waits (wall time, up to timeout_s) until `count` vehicles report a status in which each hears

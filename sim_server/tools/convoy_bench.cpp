@@ -28,10 +28,8 @@ using convoy::behaviours::Policy;
 using convoy::runner::RunResult;
 
 std::vector<Policy> policies_of(const std::string& name) {
-  if (name == "baseline") return {Policy::kBaseline};
-  if (name == "pd") return {Policy::kPd};
-  if (name == "pd_psc") return {Policy::kPdPsc};
-  return {Policy::kBaseline, Policy::kPd, Policy::kPdPsc};
+  if (name == "all") return {Policy::kBaseline, Policy::kPd, Policy::kPdPsc};
+  return {convoy::behaviours::policy_from_string(name, "--policy")};
 }
 
 }  // namespace

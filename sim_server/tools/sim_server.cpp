@@ -24,6 +24,7 @@
 #include "convoy/dds/vehicle_bus.h"
 #include "convoy/hull/hull_fleet.h"
 #include "convoy/mission/mission_loader.h"
+#include "convoy/mission/mission_options.h"
 #include "convoy/runner/convoy_run.h"
 #include "convoy_typesPubSubTypes.h"
 
@@ -69,10 +70,10 @@ int main(int argc, char** argv) {
 
   try {
     convoy::install_shutdown_handlers();
-    convoy::runner::RunOptions run_options;
+    convoy::mission::MissionOptions run_options;
     if (agents > 0) run_options.agents = agents;
     const convoy::mission::MissionConfig m =
-        convoy::runner::apply_options(convoy::mission::load_mission(mission_path), run_options);
+        convoy::mission::apply_options(convoy::mission::load_mission(mission_path), run_options);
     if (duration_s < 0.0) duration_s = m.duration_s;
     const auto qos = convoy::dds::QosLibrary::load(
         dds, {convoy::dds::kRoleNavigation, convoy::dds::kRoleThrusterCommand,

@@ -36,6 +36,8 @@ expect_error "fly" "$bin/convoy_gs" task fly
 expect_error "expected .waypoint. or .convoy." "$bin/convoy_gs" task
 
 expect_error "--ack-timeout-s" "$bin/convoy_gs" halt --ack-timeout-s 0
+expect_error "CONVOY_DOMAIN\|--domain" env CONVOY_DOMAIN=7x "$bin/convoy_gs" status --once
+expect_error "CONVOY_DOMAIN\|--domain" env CONVOY_DOMAIN=500 "$bin/sim_server" --mission "$m"
 expect_error "--vehicle" "$bin/convoy_gs" return --vehicle
 
 # Every command an operator has is listed with its options.

@@ -300,7 +300,8 @@ TEST(ConvoyRun, ReturningOneVehicleClosesTheConvoyBehindIt) {
   const auto back = all_in_range_from(r, 200.0 + 10.0, 4.0);
   ASSERT_TRUE(back.has_value());
   EXPECT_LE(*back - 200.0, 90.0);
-  const auto& last = by_time(r).rbegin()->second;
+  const auto samples = by_time(r);
+  const auto& last = samples.rbegin()->second;
   for (const DecisionSample& d : last) {
     if (d.vehicle == "deb") {
       EXPECT_EQ(d.activity, fleet::Activity::kHome);

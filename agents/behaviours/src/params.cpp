@@ -6,6 +6,13 @@
 
 namespace convoy::behaviours {
 
+Policy policy_from_string(const std::string& text, const std::string& key) {
+  for (Policy p : {Policy::kBaseline, Policy::kPd, Policy::kPdPsc}) {
+    if (text == to_string(p)) return p;
+  }
+  throw ConfigError(key + " = " + quote_value(text) + ": must be baseline, pd or pd_psc");
+}
+
 const char* to_string(Policy policy) {
   switch (policy) {
     case Policy::kBaseline: return "baseline";

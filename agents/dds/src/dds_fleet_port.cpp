@@ -114,8 +114,9 @@ void DdsFleetPort::publish(const fleet::FleetMessage& message) {
     return;
   }
   std::uint32_t bytes = 0;
-  auto send = [&bytes](fdds::DataWriter* writer, auto wire) {
-    writer->write(&wire);
+  bool written = false;
+  auto send = [&bytes, &written](fdds::DataWriter* writer, auto wire) {
+    written = writer->write(&wire);
     bytes = serialized_bytes(writer, wire);
   };
   std::visit(
@@ -132,6 +133,10 @@ void DdsFleetPort::publish(const fleet::FleetMessage& message) {
       },
       message);
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!written) {
+    ++counters_.write_failures;
+    return;
+  }
   ++counters_.published;
   ++counters_.published_by_kind[fleet::kind_name(message)];
   counters_.published_bytes += bytes;

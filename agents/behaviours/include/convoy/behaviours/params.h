@@ -27,6 +27,9 @@ struct WaypointParams {
 /// Which convoy speed policy followers run.
 enum class Policy { kBaseline, kPd, kPdPsc };
 const char* to_string(Policy policy);
+/// The policy named by to_string() ("baseline", "pd", "pd_psc"). Throws convoy::ConfigError
+/// naming `key`, the text and the names allowed.
+Policy policy_from_string(const std::string& text, const std::string& key = "policy");
 
 struct ConvoyPdParams {
   double nominal_speed_mps = 1.2;  ///< u_n

@@ -25,7 +25,8 @@ struct FleetPortCounters {
   std::uint64_t published = 0;
   std::uint64_t published_bytes = 0;  ///< serialized payload (CDR), without RTPS headers
   std::uint64_t received = 0;
-  std::uint64_t write_failures = 0;  ///< point writes that failed and were retried
+  /// Writes that failed (history full, say): points are retried, other samples are dropped.
+  std::uint64_t write_failures = 0;
   /// Samples with an enum value this build does not know (a newer peer, or garbage): dropped.
   std::uint64_t unknown_kind = 0;
   std::map<std::string, std::uint64_t> published_by_kind;

@@ -15,6 +15,7 @@
 #include "convoy/fleet/memory_bus.h"
 #include "convoy/metrics/convoy_metrics.h"
 #include "convoy/mission/mission_config.h"
+#include "convoy/mission/mission_options.h"
 
 namespace convoy::runner {
 
@@ -28,16 +29,9 @@ struct ScheduledCommand {
 /// convoy_bench's --command takes it. Throws convoy::ConfigError naming `key` and the text.
 ScheduledCommand parse_scheduled_command(const std::string& text, const std::string& key);
 
-struct RunOptions {
-  std::optional<behaviours::Policy> policy;      ///< default: the mission's
-  std::optional<int> agents;                     ///< total vehicles; extras placed automatically
-  std::optional<std::vector<Point2>> waypoints;  ///< replaces the circuit
-  std::optional<int> laps;
-  std::optional<std::uint64_t> seed;
-  std::optional<double> loss;       ///< comms drop fraction
-  std::optional<double> latency_s;  ///< comms latency
-  std::optional<double> wind_mps;   ///< mean wind speed (gust std = 0.14 x mean when set)
-  double sample_period_s = 0.5;     ///< track sampling for the metrics
+/// The mission's options (mission_options.h) and how to run it.
+struct RunOptions : mission::MissionOptions {
+  double sample_period_s = 0.5;  ///< track sampling for the metrics
   /// Ground commands to send, in any order (each gets a command id if it has none).
   std::vector<ScheduledCommand> commands;
   /// Run to the mission's duration even after the leader finished its route (to watch a
@@ -48,13 +42,6 @@ struct RunOptions {
   /// Called now and then with the fraction of the mission done (for a progress bar).
   std::function<void(double)> progress;
 };
-
-/// The mission with the options applied (what a run actually uses); validated.
-mission::MissionConfig apply_options(const mission::MissionConfig& mission,
-                                     const RunOptions& options);
-
-/// The agent parameters of vehicle `name` in mission m (the same in every runner).
-agent::AgentParams agent_params_for(const mission::MissionConfig& m, const std::string& name);
 
 /// What one vehicle's autonomy had decided at a sample time: its role, the convoy behaviour's
 /// view (valid only for a follower with a known target) and the helm's choice. For tuning and
