@@ -85,6 +85,7 @@ pb::FleetRecord to_record(const fleet::FleetMessage& message, double received_si
           p->set_activity(fleet::to_string(m.activity));
           p->set_halted(m.halted);
           p->set_last_command_id(m.last_command_id);
+          p->set_route_complete(m.route_complete);
         } else if constexpr (std::is_same_v<T, fleet::GroundCommand>) {
           auto* p = r.mutable_ground_command();
           p->set_kind(fleet::to_string(m.kind));
@@ -166,6 +167,7 @@ bool from_record(const pb::FleetRecord& r, fleet::FleetMessage& out) {
       }
       s.halted = p.halted();
       s.last_command_id = p.last_command_id();
+      s.route_complete = p.route_complete();
       out = s;
       return true;
     }

@@ -33,10 +33,7 @@ runner::RunResult report_from_log(const FleetLog& log, const ReportOptions& opti
       if (t->kind == fleet::TaskKind::kWaypoint && start_s < 0.0) start_s = t->posted_s;
       if (t->chain.size() > chain.size()) chain = t->chain;
     } else if (const auto* s = std::get_if<fleet::ConvoyStatus>(&m.message)) {
-      if (end_s < 0.0 && s->role == "leader" &&
-          s->behaviours.find("waypoint:complete") != std::string::npos) {
-        end_s = s->stamp_s;
-      }
+      if (end_s < 0.0 && s->route_complete) end_s = s->stamp_s;
     } else if (const auto* n = std::get_if<fleet::NodeReport>(&m.message)) {
       reports[n->vehicle].push_back(*n);
     }

@@ -47,12 +47,8 @@ const fleet::ConvoyStatus* StatusBoard::status(const std::string& name) const {
 }
 
 bool StatusBoard::route_complete() const {
-  for (const auto& [n, s] : status_) {
-    if (s.role == "leader" && s.behaviours.find("waypoint:complete") != std::string::npos) {
-      return true;
-    }
-  }
-  return false;
+  return std::any_of(status_.begin(), status_.end(),
+                     [](const auto& entry) { return entry.second.route_complete; });
 }
 
 std::string StatusBoard::render(double now_s, double stale_s) const {

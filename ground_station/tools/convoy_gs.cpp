@@ -355,6 +355,12 @@ int ground_command(Station& station, const Settings& s, convoy::fleet::GroundCom
   do {
     for (const auto& msg : gs.poll(0.05)) board.update(msg);
   } while (!convoy::shutdown_requested() && Clock::now() < listen_until && !heard_all(expected));
+  // The vehicles discover this node's writer about when it discovers their readers; a sample
+  // sent before they have would wait for the writer's next heartbeat. A moment more, then.
+  const auto settle_until = Clock::now() + std::chrono::milliseconds(300);
+  while (!convoy::shutdown_requested() && Clock::now() < settle_until) {
+    for (const auto& msg : gs.poll(0.05)) board.update(msg);
+  }
   const auto names = board.names();
   if (a.vehicle.empty()) {
     expected.insert(names.begin(), names.end());

@@ -164,10 +164,7 @@ int main(int argc, char** argv) {
       publish(++control_step);
       if (status_reader != nullptr && complete_s < 0.0 && control_step % 10 == 0) {
         for (const auto& st : convoy::dds::take_all<convoy_idl::ConvoyStatus>(status_reader)) {
-          if (st.role() == "leader" &&
-              st.behaviours().find("waypoint:complete") != std::string::npos) {
-            complete_s = hulls.time_s();
-          }
+          if (st.route_complete()) complete_s = hulls.time_s();
         }
       }
       if (complete_s >= 0.0 && hulls.time_s() - complete_s >= 5.0) break;

@@ -428,7 +428,7 @@ TEST(AgentParams, ReturnRadiiMustNest) {
     ADD_FAILURE() << "no throw";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "agent.return.hold_radius_m = 1: must be larger than agent.return.arrive_radius_m");
+              "agent.return.hold_radius_m = 1: must be larger than agent.return.slip_radius_m");
   }
 }
 

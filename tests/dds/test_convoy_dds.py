@@ -152,8 +152,7 @@ def faults(out, domain):
     check(any(s.get("role") == "follower" and s.get("queue_length", 0) > 0 for s in late_status),
           "%s follows with trajectory points in its queue" % late)
     check(any(s.get("in_range") for s in late_status), "%s gets in range" % late)
-    check(any(s.get("role") == "leader" and "waypoint:complete" in s.get("behaviours", "")
-              for s in statuses),
+    check(any(s.get("route_complete") for s in statuses),
           "the leader finished the route with the first ground station dead")
     if victim:
         behind, ahead = chain[3], chain[1]

@@ -210,11 +210,13 @@ TEST(Wire, GroundCommandsAndStatusesCarryIdsTargetsAndActivities) {
   s.activity = fleet::Activity::kJoining;
   s.halted = true;
   s.last_command_id = 77;
+  s.route_complete = true;
   const auto status = from_wire(to_wire(s));
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(status->activity, fleet::Activity::kJoining);
   EXPECT_TRUE(status->halted);
   EXPECT_EQ(status->last_command_id, 77u);
+  EXPECT_TRUE(status->route_complete);
 
   convoy_idl::ConvoyStatus odd = to_wire(s);
   odd.activity(static_cast<convoy_idl::Activity>(40));

@@ -63,6 +63,7 @@ fleet::ConvoyStatus busy_status() {
   s.activity = fleet::Activity::kReturning;
   s.halted = true;
   s.last_command_id = 0xDEADBEEFu;
+  s.route_complete = true;
   return s;
 }
 
@@ -262,6 +263,7 @@ TEST(FleetRecord, ConvoyStatusRoundTripsWithActivityHaltAndCommandId) {
   EXPECT_EQ(s.activity, fleet::Activity::kReturning);
   EXPECT_TRUE(s.halted);
   EXPECT_EQ(s.last_command_id, 0xDEADBEEFu);
+  EXPECT_TRUE(s.route_complete);
 }
 
 TEST(FleetRecord, EveryActivityRoundTrips) {

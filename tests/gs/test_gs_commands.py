@@ -33,7 +33,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "scripts
 import convoy_fleet  # noqa: E402
 
 WARP_SCALE = float(os.environ.get("CONVOY_TEST_WARP_SCALE", "1"))
-WARP = 10.0 * WARP_SCALE
+# Warp 5: a halt's 5 sim s are 1 s of wall time, of which the hull's coasting from 1.2 m/s to
+# 0.1 m/s takes about 4.3 sim s.
+WARP = 5.0 * WARP_SCALE
 STOP_WITHIN_S = 5.0      # halt: every hull below STOPPED_MPS this long after the command
 STOPPED_MPS = 0.1
 HALT_FOR_S = 60.0
@@ -252,6 +254,9 @@ def commands(out, domain):
               % (STOPPED_MPS, STOP_WITHIN_S, ", ".join("%s %.2f" % kv for kv in sorted(top.items()))))
     if times.get("resume"):
         t = times["resume"]
+        moving = {v: log.max_speed(v, t, t + 30.0) for v in vehicles}
+        check(all(s > 0.5 for s in moving.values()), "every hull under way again within 30 sim s "
+              "of the resume: " + ", ".join("%s %.2f" % kv for kv in sorted(moving.items())))
         back = log.all_in_range_time(t, t + REFORM_WITHIN_S)
         check(back is not None, "every follower in range again within %.0f sim s of resume%s"
               % (REFORM_WITHIN_S, " (after %.1f s)" % (back - t) if back is not None else ""))

@@ -54,12 +54,12 @@ fleet::Task convoy_task(std::uint32_t id, double posted_s, const std::vector<std
   return t;
 }
 
-fleet::ConvoyStatus status(const std::string& vehicle, const std::string& role,
-                           const std::string& behaviours, double stamp_s) {
+fleet::ConvoyStatus status(const std::string& vehicle, const std::string& role, bool route_complete,
+                           double stamp_s) {
   fleet::ConvoyStatus s;
   s.vehicle = vehicle;
   s.role = role;
-  s.behaviours = behaviours;
+  s.route_complete = route_complete;
   s.stamp_s = stamp_s;
   return s;
 }
@@ -111,10 +111,10 @@ FleetLog straight_run(const std::vector<std::string>& names, const std::vector<d
       const double s = kSpeed_mps * (t - kT0_s) - behind_m[j];
       add(log, report(names[j], s * east, s * north, kHeading_deg, kSpeed_mps, t), t);
     }
-    if (t == 50.0) add(log, status(names[0], "leader", "waypoint:running", t), t);
-    if (t == 60.0) add(log, status(names[1], "follower", "waypoint:complete", t), t);
-    if (t == kEnd_s) add(log, status(names[0], "leader", "waypoint:complete", t), t);
-    if (t == kEnd_s + 2.0) add(log, status(names[0], "leader", "waypoint:complete", t), t);
+    if (t == 50.0) add(log, status(names[0], "leader", false, t), t);
+    if (t == 60.0) add(log, status(names[1], "follower", false, t), t);
+    if (t == kEnd_s) add(log, status(names[0], "leader", true, t), t);
+    if (t == kEnd_s + 2.0) add(log, status(names[0], "leader", true, t), t);
   }
   return log;
 }
@@ -254,7 +254,7 @@ TEST(LogReport, LogWithoutNodeReportsThrows) {
   log.header = header(3);
   add(log, waypoint_task(kT0_s), kT0_s);
   add(log, convoy_task(2, kT0_s, {"a", "b"}), kT0_s);
-  add(log, status("a", "leader", "waypoint:complete", kEnd_s), kEnd_s);
+  add(log, status("a", "leader", true, kEnd_s), kEnd_s);
   try {
     report_from_log(log);
     FAIL() << "expected std::runtime_error";

@@ -306,21 +306,16 @@ TEST(StatusBoard, NewerNodeReportKeepsAVehicleHeard) {
   EXPECT_EQ(words(row(board.render(22.0), "bob")).back(), "now");
 }
 
-TEST(StatusBoard, RouteCompleteOnlyForALeaderReportingWaypointComplete) {
+TEST(StatusBoard, RouteCompleteOnceALeaderSaysSo) {
   StatusBoard board;
   EXPECT_FALSE(board.route_complete());
   fleet::ConvoyStatus leader = status("cat", "leader", 0, 1.0);
-  leader.behaviours = "waypoint:running,collision:idle";
+  leader.behaviours = "waypoint:complete";  // a name in a string is not the route's state
   board.update(leader);
-  fleet::ConvoyStatus f = follower("bob", 1, "cat", 1.0);
-  f.behaviours = "waypoint:complete,convoy:running";  // not the leader's route
-  board.update(f);
-  fleet::ConvoyStatus idle = status("ann", "idle", 0, 1.0);
-  idle.behaviours = "waypoint:complete";
-  board.update(idle);
+  board.update(follower("bob", 1, "cat", 1.0));
   EXPECT_FALSE(board.route_complete());
   EXPECT_EQ(summary(board.render(1.0)).find("route complete"), std::string::npos);
-  leader.behaviours = "collision:idle,waypoint:complete";
+  leader.route_complete = true;
   leader.stamp_s = 2.0;
   board.update(leader);
   EXPECT_TRUE(board.route_complete());

@@ -17,6 +17,8 @@ constexpr std::size_t kMaxRoutePoints = 10000;
 // Command ids remembered so that re-sent copies are not applied twice; an operator never has
 // this many commands in flight.
 constexpr std::size_t kRememberedCommands = 256;
+// A contact slower than this is holding still (a hull at its home, say).
+constexpr double kHoldingSpeedMps = 0.1;
 
 bool finite_all(std::initializer_list<double> values) {
   for (double v : values) {
@@ -155,11 +157,19 @@ void ReturnParams::validate() const {
     require_in_range("agent.return.home.y_m", home->y_m, -kMaxCoordinateM, kMaxCoordinateM);
   }
   require_in_range("agent.return.speed_mps", speed_mps, 0.1, 2.0);
+  require_in_range("agent.return.approach_speed_mps", approach_speed_mps, 0.1, speed_mps);
   require_positive("agent.return.arrive_radius_m", arrive_radius_m);
-  require_positive("agent.return.hold_radius_m", hold_radius_m);
-  if (hold_radius_m <= arrive_radius_m) {
+  if (slip_radius_m < arrive_radius_m) {
+    fail_config("agent.return.slip_radius_m", slip_radius_m,
+                "must be at least agent.return.arrive_radius_m");
+  }
+  if (hold_radius_m <= slip_radius_m) {
     fail_config("agent.return.hold_radius_m", hold_radius_m,
-                "must be larger than agent.return.arrive_radius_m");
+                "must be larger than agent.return.slip_radius_m");
+  }
+  if (approach_radius_m <= slip_radius_m) {
+    fail_config("agent.return.approach_radius_m", approach_radius_m,
+                "must be larger than agent.return.slip_radius_m");
   }
 }
 
@@ -207,7 +217,7 @@ Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
   region->set_run_condition([this] { return role_ != Role::kIdle; });
   behaviours::WaypointParams home = params_.waypoint;
   home.capture_radius_m = params_.return_home.arrive_radius_m;
-  home.slip_radius_m = params_.return_home.arrive_radius_m;
+  home.slip_radius_m = params_.return_home.slip_radius_m;
   home.speed_mps = params_.return_home.speed_mps;
   home.laps = 1;
   home.points = {params_.return_home.home.value_or(Point2{})};  // assigned again on return
@@ -266,6 +276,7 @@ void Agent::start_return() {
   if (role_ == Role::kReturning) return;
   role_ = Role::kReturning;
   at_home_ = false;
+  approaching_ = false;
   auction_.leave();
   convoy_pd_->leave();
   if (home_) return_home_->assign({*home_}, 1, params_.return_home.speed_mps);
@@ -378,19 +389,28 @@ void Agent::publish_periodic(double now_s, const NavInput& nav) {
     s.peers_heard = static_cast<int>(contacts_.size());
     s.halted = halted_;
     s.last_command_id = last_command_id_;
+    s.route_complete = snapshot_.route_complete;
     fleet_.publish(s);
   }
 }
 
-bool Agent::close_behind_target(const NavInput& nav) const {
-  if (role_ != Role::kFollower) return false;
-  const auto it = contacts_.find(convoy_pd_->target());
-  if (it == contacts_.end()) return false;
-  const helm::Contact& t = it->second;
-  const double off_deg =
-      wrap_deg_180(bearing_deg(t.x_m - nav.x_m, t.y_m - nav.y_m) - nav.heading_deg);
-  return std::abs(off_deg) < 90.0 &&
-         std::hypot(t.x_m - nav.x_m, t.y_m - nav.y_m) <= params_.convoy_pd.full_stop_range_m;
+bool Agent::blocked_ahead(const NavInput& nav) const {
+  // Within the full-stop range and less than cone_deg off the heading; with `course_free`,
+  // only while the helm's course also leads towards it.
+  const auto close_ahead = [&](const helm::Contact& c, double cone_deg, bool course_free) {
+    const double bearing = bearing_deg(c.x_m - nav.x_m, c.y_m - nav.y_m);
+    return std::abs(wrap_deg_180(bearing - nav.heading_deg)) < cone_deg &&
+           (!course_free ||
+            std::abs(wrap_deg_180(bearing - snapshot_.decision.course_deg)) < cone_deg) &&
+           std::hypot(c.x_m - nav.x_m, c.y_m - nav.y_m) <= params_.convoy_pd.full_stop_range_m;
+  };
+  if (role_ == Role::kFollower) {
+    const auto it = contacts_.find(convoy_pd_->target());
+    return it != contacts_.end() && close_ahead(it->second, 90.0, false);
+  }
+  if (role_ != Role::kReturning) return false;
+  return std::any_of(contact_list_.begin(), contact_list_.end(),
+                     [&](const helm::Contact& c) { return close_ahead(c, 60.0, true); });
 }
 
 fleet::Activity Agent::activity(const NavInput& nav) {
@@ -405,9 +425,14 @@ fleet::Activity Agent::activity(const NavInput& nav) {
   }
   if (!home_) return fleet::Activity::kReturning;
   const double off_m = std::hypot(nav.x_m - home_->x_m, nav.y_m - home_->y_m);
+  if (!at_home_ && !approaching_ && off_m <= params_.return_home.approach_radius_m) {
+    approaching_ = true;  // the last metres slowly: a tighter turn, less to coast
+    return_home_->assign({*home_}, 1, params_.return_home.approach_speed_mps);
+  }
   if (!at_home_ && return_home_->state() == helm::BehaviourState::kComplete) at_home_ = true;
   if (at_home_ && off_m > params_.return_home.hold_radius_m) {
     at_home_ = false;  // drifted off: drive back
+    approaching_ = false;
     return_home_->assign({*home_}, 1, params_.return_home.speed_mps);
   }
   return at_home_ ? fleet::Activity::kHome : fleet::Activity::kReturning;
@@ -442,6 +467,13 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
     const double range_m = std::hypot(f.x_m - nav.x_m, f.y_m - nav.y_m);
     if (std::abs(off_deg) > 90.0 && range_m > params_.collision_avoidance.min_util_cpa_m) {
       neighbours.push_back(f.name);
+    }
+  }
+  // Docking: close to home, hulls already holding still (at homes near ours) are left to the
+  // blocked-ahead stop; avoiding them by CPA would keep this vehicle circling its own home.
+  if (approaching_) {
+    for (const auto& [name, c] : contacts_) {
+      if (c.speed_mps < kHoldingSpeedMps) neighbours.push_back(name);
     }
   }
   avoid_->set_ignored(std::move(neighbours));
@@ -481,7 +513,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   publish_periodic(now_s, nav);
 
   const bool stop = halted_ || snapshot_.decision.all_stop ||
-                    snapshot_.activity == fleet::Activity::kHome || close_behind_target(nav);
+                    snapshot_.activity == fleet::Activity::kHome || blocked_ahead(nav);
   frontseat_.set_nav(nav.heading_deg, nav.speed_mps, nav.stamp_s);
   frontseat_.set_helm(snapshot_.decision.course_deg, stop ? 0.0 : snapshot_.decision.speed_mps,
                       now_s);

@@ -136,6 +136,7 @@ convoy_idl::ConvoyStatus to_wire(const fleet::ConvoyStatus& m) {
   }
   w.halted(m.halted);
   w.last_command_id(m.last_command_id);
+  w.route_complete(m.route_complete);
   return w;
 }
 
@@ -152,6 +153,7 @@ std::optional<fleet::ConvoyStatus> from_wire(const convoy_idl::ConvoyStatus& w) 
   }
   m.halted = w.halted();
   m.last_command_id = w.last_command_id();
+  m.route_complete = w.route_complete();
   m.vehicle = w.vehicle();
   m.role = w.role();
   m.target = w.target();

@@ -4,7 +4,7 @@
 //
 // The run covers the waypoint task's posting (without one in the log: the first node report)
 // to the leader's route completion (its status
-// shows "waypoint:complete"; without one, the last node report). The convoy order is the
+// says route_complete; without one, the last node report). The convoy order is the
 // longest chain carried by a convoy task. Each vehicle's track is its node reports, resampled
 // on a common grid of sample_period_s (linear; headings along the shorter arc), since the
 // metrics need every track sampled at the same times.

@@ -28,7 +28,7 @@ class StatusBoard {
   std::optional<double> last_heard_s(const std::string& name) const;
   /// The newest status of `name`, if any.
   const fleet::ConvoyStatus* status(const std::string& name) const;
-  /// True once the leader reports its route complete.
+  /// True once a leader reports its route complete.
   bool route_complete() const;
 
  private:

@@ -40,11 +40,14 @@ namespace convoy::agent {
 
 /// Going home on a return command.
 struct ReturnParams {
-  std::optional<Point2> home;    ///< default: where the vehicle first had navigation
-  double speed_mps = 1.0;        ///< on the way home
-  double arrive_radius_m = 2.0;  ///< home is reached inside this radius
-  double hold_radius_m = 5.0;    ///< a vehicle at home drifted beyond this drives back
-  void validate() const;         ///< throws convoy::ConfigError naming agent.return.<field>
+  std::optional<Point2> home;       ///< default: where the vehicle first had navigation
+  double speed_mps = 1.0;           ///< on the way home
+  double approach_radius_m = 12.0;  ///< from this far off home ...
+  double approach_speed_mps = 0.5;  ///< ... it slows to this
+  double arrive_radius_m = 2.0;     ///< home is reached inside this radius ...
+  double slip_radius_m = 4.0;       ///< ... or inside this one once the range starts to grow
+  double hold_radius_m = 6.0;       ///< a vehicle at home drifted beyond this drives back
+  void validate() const;            ///< throws convoy::ConfigError naming agent.return.<field>
 };
 
 struct AgentParams {
@@ -123,9 +126,11 @@ class Agent {
   void drop_from_chain(const std::string& name);
   void lose_peer(const std::string& name);
   fleet::Activity activity(const NavInput& nav);
-  /// A follower with its target ahead inside the full-stop range: zero thrust whatever the
-  /// helm says, so that avoiding someone else never pushes it into a target that stopped.
-  bool close_behind_target(const NavInput& nav) const;
+  /// Zero thrust whatever the helm says when a hull is ahead inside the full-stop range: a
+  /// follower's target (avoiding someone else must never push it into a target that stopped),
+  /// or, on the way home, any contact the helm's course leads towards (others hold at homes
+  /// close by; a course away from it is left free, so that nobody is stuck there).
+  bool blocked_ahead(const NavInput& nav) const;
   void check_silent_peers(double now_s);
   void apply(const auction::Assignment& won);
   void publish_periodic(double now_s, const NavInput& nav);
@@ -146,6 +151,7 @@ class Agent {
   bool halted_ = false;
   std::optional<Point2> home_;
   bool at_home_ = false;
+  bool approaching_ = false;  ///< within the approach radius, at the approach speed
   std::uint32_t last_command_id_ = 0;
   std::deque<std::uint32_t> applied_commands_;  ///< recent command ids, for re-sent copies
   bool status_due_ = false;                     ///< send the status on this tick

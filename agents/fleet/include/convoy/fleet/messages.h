@@ -102,6 +102,7 @@ struct ConvoyStatus {
   Activity activity = Activity::kIdle;
   bool halted = false;                ///< holding on a halt command
   std::uint32_t last_command_id = 0;  ///< the last ground command this vehicle applied (0: none)
+  bool route_complete = false;        ///< a leader that has driven its whole route
 };
 
 enum class GroundCommandKind {
