@@ -19,6 +19,9 @@ constexpr std::size_t kMaxRoutePoints = 10000;
 constexpr std::size_t kRememberedCommands = 256;
 // A contact slower than this is holding still (a hull at its home, say).
 constexpr double kHoldingSpeedMps = 0.1;
+// Docking held up this long (sim s) by a holding hull: avoid it again for kDockingDetourS.
+constexpr double kDockingBlockedS = 10.0;
+constexpr double kDockingDetourS = 30.0;
 
 bool finite_all(std::initializer_list<double> values) {
   for (double v : values) {
@@ -471,7 +474,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   }
   // Docking: close to home, hulls already holding still (at homes near ours) are left to the
   // blocked-ahead stop; avoiding them by CPA would keep this vehicle circling its own home.
-  if (approaching_) {
+  if (approaching_ && now_s >= docking_off_until_s_) {
     for (const auto& [name, c] : contacts_) {
       if (c.speed_mps < kHoldingSpeedMps) neighbours.push_back(name);
     }
@@ -512,8 +515,19 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
 
   publish_periodic(now_s, nav);
 
+  const bool blocked = blocked_ahead(nav);
+  // A returning vehicle held up that long by a hull holding still between it and its home
+  // gives collision avoidance that hull again for a while, to get round it.
+  if (!blocked || role_ != Role::kReturning) {
+    blocked_since_s_.reset();
+  } else if (!blocked_since_s_) {
+    blocked_since_s_ = now_s;
+  } else if (now_s - *blocked_since_s_ > kDockingBlockedS) {
+    docking_off_until_s_ = now_s + kDockingDetourS;
+    blocked_since_s_.reset();
+  }
   const bool stop = halted_ || snapshot_.decision.all_stop ||
-                    snapshot_.activity == fleet::Activity::kHome || blocked_ahead(nav);
+                    snapshot_.activity == fleet::Activity::kHome || blocked;
   frontseat_.set_nav(nav.heading_deg, nav.speed_mps, nav.stamp_s);
   frontseat_.set_helm(snapshot_.decision.course_deg, stop ? 0.0 : snapshot_.decision.speed_mps,
                       now_s);

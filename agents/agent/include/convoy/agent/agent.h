@@ -151,7 +151,9 @@ class Agent {
   bool halted_ = false;
   std::optional<Point2> home_;
   bool at_home_ = false;
-  bool approaching_ = false;  ///< within the approach radius, at the approach speed
+  bool approaching_ = false;               ///< within the approach radius, at the approach speed
+  std::optional<double> blocked_since_s_;  ///< returning and held up by a hull ahead since
+  double docking_off_until_s_ = -1.0;      ///< holding hulls are avoided again until then
   std::uint32_t last_command_id_ = 0;
   std::deque<std::uint32_t> applied_commands_;  ///< recent command ids, for re-sent copies
   bool status_due_ = false;                     ///< send the status on this tick
