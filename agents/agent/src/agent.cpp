@@ -22,6 +22,8 @@ constexpr double kHoldingSpeedMps = 0.1;
 // Docking held up this long (sim s) by a holding hull: avoid it again for kDockingDetourS.
 constexpr double kDockingBlockedS = 10.0;
 constexpr double kDockingDetourS = 30.0;
+// Speed at which a returning vehicle turns away from a hull close ahead.
+constexpr double kCloseTurnSpeedMps = 0.2;
 
 bool finite_all(std::initializer_list<double> values) {
   for (double v : values) {
@@ -397,6 +399,14 @@ void Agent::publish_periodic(double now_s, const NavInput& nav) {
   }
 }
 
+bool Agent::hull_close_ahead(const NavInput& nav) const {
+  return std::any_of(contact_list_.begin(), contact_list_.end(), [&](const helm::Contact& c) {
+    const double bearing = bearing_deg(c.x_m - nav.x_m, c.y_m - nav.y_m);
+    return std::abs(wrap_deg_180(bearing - nav.heading_deg)) < 60.0 &&
+           std::hypot(c.x_m - nav.x_m, c.y_m - nav.y_m) <= params_.convoy_pd.full_stop_range_m;
+  });
+}
+
 bool Agent::blocked_ahead(const NavInput& nav) const {
   // Within the full-stop range and less than cone_deg off the heading; with `course_free`,
   // only while the helm's course also leads towards it.
@@ -528,9 +538,14 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   }
   const bool stop = halted_ || snapshot_.decision.all_stop ||
                     snapshot_.activity == fleet::Activity::kHome || blocked;
+  // Still pointing at a hull that close while the helm turns away: turn at a crawl, or the
+  // turn itself carries the hull into it.
+  double speed_mps = snapshot_.decision.speed_mps;
+  if (role_ == Role::kReturning && hull_close_ahead(nav)) {
+    speed_mps = std::min(speed_mps, kCloseTurnSpeedMps);
+  }
   frontseat_.set_nav(nav.heading_deg, nav.speed_mps, nav.stamp_s);
-  frontseat_.set_helm(snapshot_.decision.course_deg, stop ? 0.0 : snapshot_.decision.speed_mps,
-                      now_s);
+  frontseat_.set_helm(snapshot_.decision.course_deg, stop ? 0.0 : speed_mps, now_s);
   snapshot_.frontseat = frontseat_.update(now_s);
   return snapshot_.frontseat.thrusters;
 }

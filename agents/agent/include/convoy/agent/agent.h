@@ -131,6 +131,8 @@ class Agent {
   /// or, on the way home, any contact the helm's course leads towards (others hold at homes
   /// close by; a course away from it is left free, so that nobody is stuck there).
   bool blocked_ahead(const NavInput& nav) const;
+  /// Some contact inside the full-stop range less than 60 deg off the heading.
+  bool hull_close_ahead(const NavInput& nav) const;
   void check_silent_peers(double now_s);
   void apply(const auction::Assignment& won);
   void publish_periodic(double now_s, const NavInput& nav);
