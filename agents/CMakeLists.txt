@@ -23,7 +23,8 @@ add_library(convoy_behaviours
   behaviours/src/convoy_pd.cpp
   behaviours/src/convoy_baseline.cpp
   behaviours/src/collision_avoidance.cpp
-  behaviours/src/op_region.cpp)
+  behaviours/src/op_region.cpp
+  behaviours/src/safety_guard.cpp)
 target_include_directories(convoy_behaviours PUBLIC behaviours/include)
 target_link_libraries(convoy_behaviours PUBLIC convoy_helm convoy_fleet convoy_common)
 convoy_warnings(convoy_behaviours)

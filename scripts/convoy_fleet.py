@@ -74,6 +74,13 @@ def check_clean(check, domain, shm_before):
     check(not shm, "no /dev/shm file left behind" + (": " + ", ".join(sorted(shm)) if shm else ""))
 
 
+def print_collisions(report):
+    """Prints a run report's collision events (who, when, how close) for a failing check."""
+    for e in report.get("collision_events", []):
+        print("collision: %s and %s at t = %.1f-%.1f s, %.2f m apart at closest"
+              % (e["a"], e["b"], e["start_s"], e["end_s"], e["min_separation_m"] or 0.0))
+
+
 class Fleet:
     def __init__(self, workdir, domain, mission=DEFAULT_MISSION, warp=10.0, agents=None,
                  vehicles=None, qos=None, qos_set=None, participant_profile=None, policy=None,

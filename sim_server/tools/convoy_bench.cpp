@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   bool json = false, progress = false;
   std::string out_dir;
   std::vector<std::string> commands;
+  std::vector<std::string> kills;
   app.add_option("--mission", mission_path, "mission file (protobuf text format)")
       ->capture_default_str();
   app.add_option("--policy", policy, "baseline, pd, pd_psc or all")
@@ -65,6 +66,9 @@ int main(int argc, char** argv) {
   app.add_option("--command", commands,
                  "ground command KIND@T[:VEHICLE] (halt, resume, return at sim second T, to one "
                  "vehicle or all); repeatable. The run then lasts the mission's duration");
+  app.add_option("--kill", kills,
+                 "VEHICLE@T: that vehicle's autonomy dies at sim second T (zero thrust, silent); "
+                 "repeatable");
   app.add_flag("--json", json, "print one JSON object on stdout instead of tables");
   app.add_option("--out", out_dir,
                  "directory for CSV time series (tracks, range errors, every vehicle's "
@@ -93,6 +97,9 @@ int main(int argc, char** argv) {
     if (wind >= 0.0) options.wind_mps = wind;
     for (const std::string& c : commands) {
       options.commands.push_back(convoy::runner::parse_scheduled_command(c, "--command"));
+    }
+    for (const std::string& k : kills) {
+      options.failures.push_back(convoy::runner::parse_scheduled_failure(k, "--kill"));
     }
     options.run_full_duration = !options.commands.empty();
     if (!out_dir.empty()) std::filesystem::create_directories(out_dir);

@@ -125,6 +125,30 @@ TEST(ConvoyPdFollower, SpeedFollowsEq2AndPoppedPointsAreForwarded) {
   EXPECT_NEAR(f.desired_course_deg, 0.0, 1e-9);
 }
 
+TEST(ConvoyPdFollower, StopsForATargetCloseAheadButNotForOneCloseBehind) {
+  // The target's trail runs north from us, loops round and comes back south 2 m to the east,
+  // ending at the target, 2.2 m away in a straight line but some 60 m along the trail. Ahead
+  // of the bow, going on would close in on it: speed 0. Behind (the convoy still forming),
+  // stopping would only block its way: the speed law decides.
+  auto speed_with_target_at = [](double x_m, double y_m) {
+    ConvoyPdParams p;
+    p.course_lookahead_m = 0.0;
+    BhvConvoyPd bhv("convoy", "me", p);
+    bhv.make_follower("lead", 1);
+    std::uint64_t seq = 0;
+    for (int y = -10; y <= 20; ++y) bhv.receive_point(point(seq++, 0.0, y, 1.2));
+    bhv.receive_point(point(seq++, 1.0, 21.0, 1.2));
+    for (int y = 20; y >= static_cast<int>(y_m); --y) bhv.receive_point(point(seq++, x_m, y, 1.2));
+    Scene s;
+    s.contacts = {{"lead", x_m, y_m, 180.0, 1.2, 0.0}};
+    s.at(bhv, 0.0, 0.0, -10.0, 0.0, 1.0);
+    EXPECT_GT(bhv.follow_state().range_along_m, p.full_stop_range_m) << x_m << "," << y_m;
+    return bhv.follow_state().desired_speed_mps;
+  };
+  EXPECT_DOUBLE_EQ(speed_with_target_at(2.0, -9.0), 0.0);
+  EXPECT_GT(speed_with_target_at(2.0, -11.0), 0.5);
+}
+
 TEST(ConvoyPdFollower, LookaheadBeyondTheQueueSteersOnTheExtendedTrail) {
   ConvoyPdParams p;
   p.course_lookahead_m = 10.0;

@@ -91,6 +91,7 @@ def nominal(out, domain):
           % (bench["all"]["ptic"], bench["all"]["I_s"], bench["all"]["I_t"],
              bench["collisions"], " > ".join(bench["chain"])))
     check(dds["convoy_formed"], "the convoy formed by auction over DDS")
+    convoy_fleet.print_collisions(dds)
     check(dds["collisions"] == 0, "no collision")
     check(abs(dds["all"]["ptic"] - bench["all"]["ptic"]) <= PTIC_TOLERANCE,
           "PTIC(all) %.3f within %.2f of convoy_bench's %.3f"
@@ -226,6 +227,7 @@ table inet convoy {
     print("convoy_bench without loss: PTIC(all) %.3f (a lost bid can change the order, and the "
           "metric's all-at-once PTIC then varies from run to run)" % bench["all"]["ptic"])
     check(dds["convoy_formed"], "the convoy formed by auction over the lossy fleet network")
+    convoy_fleet.print_collisions(dds)
     check(dds["collisions"] == 0, "no collision")
     # Convoying, by the followers' own account (their statuses: |r_e| <= 4 m on their trail).
     followers = [s for s in convoy_fleet.dump_records(log_path, "status")

@@ -275,6 +275,7 @@ def commands(out, domain):
                             float("nan")) for v in vehicles))
         print("every vehicle home %.0f s after the return" % (home_at - times["return"]))
     report = convoy_fleet.report_json(log_path)
+    convoy_fleet.print_collisions(report)
     check(report["collisions"] == 0, "no collision in the whole run (min separation %.2f m)"
           % report["min_separation_m"])
 

@@ -328,6 +328,16 @@ TEST(ConvoyMetrics, CollisionsCountOncePerEntry) {
   const ConvoyMetrics m = compute_convoy_metrics(convoy, {});
   EXPECT_EQ(m.collisions, 4);
   EXPECT_DOUBLE_EQ(m.min_separation_m, 0.4);
+  ASSERT_EQ(m.collision_events.size(), 4u);
+  const std::vector<std::array<double, 3>> expected = {
+      {0.0, 0.0, 0.5}, {2.0, 4.0, 0.4}, {6.0, 6.0, 0.8}, {8.0, 8.0, 0.99}};
+  for (std::size_t e = 0; e < expected.size(); ++e) {
+    EXPECT_EQ(m.collision_events[e].a, "f1") << e;
+    EXPECT_EQ(m.collision_events[e].b, "f2") << e;
+    EXPECT_DOUBLE_EQ(m.collision_events[e].start_s, expected[e][0]) << e;
+    EXPECT_DOUBLE_EQ(m.collision_events[e].end_s, expected[e][1]) << e;
+    EXPECT_DOUBLE_EQ(m.collision_events[e].min_separation_m, expected[e][2]) << e;
+  }
 }
 
 TEST(ConvoyMetrics, MinSeparationCoversEveryPairIncludingTheLeader) {

@@ -313,6 +313,65 @@ TEST(ConvoyRun, ReturningOneVehicleClosesTheConvoyBehindIt) {
   EXPECT_EQ(r.metrics.collisions, 0);
 }
 
+// A follower's target dies on the trail (its autonomy killed: zero thrust, silent): the
+// follower is told by the silence, gets round the dead hull without touching it and closes up
+// on the vehicle ahead of it (the DDS faults test's scene, deterministic here).
+TEST(ConvoyRun, AFollowerGetsPastItsDeadTargetAndClosesUpOnTheOneAhead) {
+  RunOptions o;
+  o.failures = {{"deb", 191.0}};  // k = 2, behind eve, ahead of abe
+  o.record_decisions = true;
+  o.run_full_duration = true;
+  const RunResult r = run_convoy(stress_circuit(400.0), o);
+  std::optional<double> in_range_s;
+  for (const auto& [t, samples] : by_time(r)) {
+    if (t < 200.0) continue;
+    for (const DecisionSample& d : samples) {
+      if (d.vehicle != "abe" || d.target != "eve" || in_range_s) continue;
+      if (std::abs(d.range_error_m) <= 4.0) in_range_s = t;
+    }
+  }
+  ASSERT_TRUE(in_range_s.has_value());
+  EXPECT_LE(*in_range_s - 191.0, 120.0);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_GE(min_separation_m(r, 191.0), 1.2);
+}
+
+// Crowded starts of six to eight vehicles on the stress circuit that used to collide while the
+// convoy formed (two joiners merging side by side, one creeping into a hull it meant to turn
+// away from): no collision, and every follower gets going.
+TEST(ConvoyRun, CrowdedStartsFormWithoutCollision) {
+  struct Case {
+    int agents;
+    std::uint64_t seed;
+  };
+  for (const Case c : {Case{6, 3}, Case{7, 5}, Case{7, 6}, Case{8, 7}}) {
+    SCOPED_TRACE(std::to_string(c.agents) + " agents, seed " + std::to_string(c.seed));
+    RunOptions o;
+    o.agents = c.agents;
+    o.seed = c.seed;
+    o.laps = 1;
+    const RunResult r =
+        run_convoy(mission::load_mission(find_data_file("missions/stress_circuit.pbtxt")), o);
+    EXPECT_TRUE(r.convoy_formed);
+    EXPECT_EQ(r.metrics.collisions, 0);
+    // One lap is mostly formation: all in range at once 0.43-0.49 of it here, 0.65 for five.
+    EXPECT_GT(r.metrics.all_ptic, 0.35);
+    for (const auto& f : r.metrics.followers) EXPECT_GT(f.ptic, 0.5) << f.name;
+  }
+}
+
+TEST(ScheduledFailure, ParsesVehicleAndTimeAndNamesBadText) {
+  const ScheduledFailure f = parse_scheduled_failure("deb@191.5", "--kill");
+  EXPECT_EQ(f.vehicle, "deb");
+  EXPECT_DOUBLE_EQ(f.at_s, 191.5);
+  for (const char* bad : {"deb", "deb@", "@3", "deb@-1", "deb@3x", "d e b@3"}) {
+    EXPECT_THROW(parse_scheduled_failure(bad, "--kill"), ConfigError) << bad;
+  }
+  RunOptions o;
+  o.failures = {{"zed", 10.0}};
+  EXPECT_THROW(run_convoy(small_mission(), o), ConfigError);
+}
+
 TEST(ScheduledCommand, ParsesKindTimeAndVehicleAndNamesBadText) {
   const ScheduledCommand c = parse_scheduled_command("return@12.5:ben", "--command");
   EXPECT_EQ(c.command.kind, fleet::GroundCommandKind::kReturn);

@@ -186,6 +186,8 @@ void AgentParams::validate() const {
   convoy_pd.validate();
   baseline.validate();
   collision_avoidance.validate();
+  safety_guard.validate();
+  require_non_negative("agent.lost_run_on_s", lost_run_on_s);
   op_region.validate();
   auction.validate();
   frontseat.validate();
@@ -305,8 +307,7 @@ void Agent::lose_peer(const std::string& name) {
     wreck = it->second;
     contacts_.erase(it);
   }
-  wreck.speed_mps = 0.0;  // a dead hull drifts to a stop where it was last seen
-  lost_[name] = wreck;
+  lost_[name] = wreck;  // keeps its last speed: how far it may have run on (see tick)
   drop_from_chain(name);
 }
 
@@ -492,10 +493,19 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   avoid_->set_ignored(std::move(neighbours));
 
   contact_list_.clear();
+  // A lost hull ran on from its last report for a while (coasting at least, then perhaps its
+  // report period and the thrusters' stale-command timeout) and stopped somewhere along its
+  // heading: an obstacle at both ends of the second half of that stretch and in its middle.
   for (const auto& [name, wreck] : lost_) {
-    if (wreck.stamp_s >= 0.0)
-      contact_list_.push_back(
-          helm::Contact{wreck.name, wreck.x_m, wreck.y_m, wreck.heading_deg, 0.0, now_s});
+    if (wreck.stamp_s < 0.0) continue;
+    const double run_on_m = std::max(wreck.speed_mps, 0.0) * params_.lost_run_on_s;
+    const double rad = deg_to_rad(wreck.heading_deg);
+    for (const double f : {0.5, 0.75, 1.0}) {
+      contact_list_.push_back(helm::Contact{wreck.name, wreck.x_m + f * run_on_m * std::sin(rad),
+                                            wreck.y_m + f * run_on_m * std::cos(rad),
+                                            wreck.heading_deg, 0.0, now_s});
+      if (run_on_m <= 0.0) break;
+    }
   }
   for (auto it = contacts_.begin(); it != contacts_.end();) {
     if (now_s - it->second.stamp_s > params_.contact_timeout_s) {
@@ -544,8 +554,14 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   if (role_ == Role::kReturning && hull_close_ahead(nav)) {
     speed_mps = std::min(speed_mps, kCloseTurnSpeedMps);
   }
+  const behaviours::GuardResult guard = behaviours::guard_motion(
+      params_.safety_guard, now_s, nav, snapshot_.decision.course_deg, speed_mps, contact_list_);
+  snapshot_.guard_slowed = !stop && guard.slowed;
+  snapshot_.guard_turned = !stop && guard.turned;
+  snapshot_.commanded_course_deg = stop ? snapshot_.decision.course_deg : guard.course_deg;
+  snapshot_.commanded_speed_mps = stop ? 0.0 : guard.speed_mps;
   frontseat_.set_nav(nav.heading_deg, nav.speed_mps, nav.stamp_s);
-  frontseat_.set_helm(snapshot_.decision.course_deg, stop ? 0.0 : speed_mps, now_s);
+  frontseat_.set_helm(snapshot_.commanded_course_deg, snapshot_.commanded_speed_mps, now_s);
   snapshot_.frontseat = frontseat_.update(now_s);
   return snapshot_.frontseat.thrusters;
 }

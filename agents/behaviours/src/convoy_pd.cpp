@@ -276,8 +276,12 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
     follow_.desired_speed_mps = convoy_desired_speed_mps(params_, follow_.range_along_m,
                                                          follow_.speed_error_mps, rank_, fresh);
     // The target may stray off its own trail (a loop, an avoidance manoeuvre): never close in
-    // on it in a straight line either.
-    if (std::hypot(tx - nav.x_m, ty - nav.y_m) <= params_.full_stop_range_m) {
+    // on it in a straight line either. A target that close behind us (the convoy still
+    // forming) is not run into by going on; stopping would block its way forward.
+    const double off_bow_deg =
+        wrap_deg_180(bearing_deg(tx - nav.x_m, ty - nav.y_m) - nav.heading_deg);
+    if (std::hypot(tx - nav.x_m, ty - nav.y_m) <= params_.full_stop_range_m &&
+        std::abs(off_bow_deg) < 90.0) {
       follow_.desired_speed_mps = 0.0;
     }
     const fleet::TrajectoryPoint* aim = &next;

@@ -133,6 +133,7 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
 
   // Pairs (a, b), a < b, in row-major order.
   std::vector<bool> pair_in_collision(vehicles * (vehicles - 1) / 2, false);
+  std::vector<std::size_t> open_event(pair_in_collision.size(), 0);  // index in collision_events
   out.min_separation_m = kInf;
 
   for (std::size_t i = 0; i < samples; ++i) {
@@ -178,7 +179,16 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
         const double d = distance_m(convoy_order[a].samples[i], convoy_order[b].samples[i]);
         out.min_separation_m = std::min(out.min_separation_m, d);
         const bool colliding = d < params.collision_distance_m;
-        if (colliding && !pair_in_collision[pair]) ++out.collisions;
+        if (colliding && !pair_in_collision[pair]) {
+          ++out.collisions;
+          open_event[pair] = out.collision_events.size();
+          out.collision_events.push_back(
+              {lead.t_s, lead.t_s, convoy_order[a].name, convoy_order[b].name, d});
+        } else if (colliding) {
+          CollisionEvent& e = out.collision_events[open_event[pair]];
+          e.end_s = lead.t_s;
+          e.min_separation_m = std::min(e.min_separation_m, d);
+        }
         pair_in_collision[pair] = colliding;
       }
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 
 #include "convoy/agent/agent.h"
@@ -48,6 +49,27 @@ ScheduledCommand parse_scheduled_command(const std::string& text, const std::str
   return c;
 }
 
+ScheduledFailure parse_scheduled_failure(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find('@');
+  if (at == std::string::npos) {
+    throw ConfigError(key + " = " + quote_value(text) + ": expected VEHICLE@T");
+  }
+  ScheduledFailure f;
+  f.vehicle = text.substr(0, at);
+  if (!agent::valid_vehicle_name(f.vehicle)) {
+    throw ConfigError(key + " = " + quote_value(text) + ": vehicle " + quote_value(f.vehicle) +
+                      " is not a vehicle name");
+  }
+  const std::string time = text.substr(at + 1);
+  char* end = nullptr;
+  f.at_s = std::strtod(time.c_str(), &end);
+  if (time.empty() || end != time.c_str() + time.size() || !std::isfinite(f.at_s) || f.at_s < 0.0) {
+    throw ConfigError(key + " = " + quote_value(text) + ": time " + quote_value(time) +
+                      " must be a number of sim seconds >= 0");
+  }
+  return f;
+}
+
 namespace {
 
 void record_decisions(double t_s, const std::vector<std::unique_ptr<agent::Agent>>& agents,
@@ -72,6 +94,10 @@ void record_decisions(double t_s, const std::vector<std::unique_ptr<agent::Agent
     }
     d.helm_course_deg = sn.decision.course_deg;
     d.helm_speed_mps = sn.decision.speed_mps;
+    d.commanded_course_deg = sn.commanded_course_deg;
+    d.commanded_speed_mps = sn.commanded_speed_mps;
+    d.guard_slowed = sn.guard_slowed;
+    d.guard_turned = sn.guard_turned;
     d.objectives = sn.decision.objectives;
     if (sn.decision.all_stop) d.all_stop_reason = sn.decision.all_stop_reason;
     out.push_back(std::move(d));
@@ -124,6 +150,16 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
     }
   }
   std::size_t next_command = 0;
+  std::vector<double> dies_at_s(m.vehicles.size(), std::numeric_limits<double>::infinity());
+  for (const ScheduledFailure& f : options.failures) {
+    const auto it = std::find_if(m.vehicles.begin(), m.vehicles.end(),
+                                 [&](const auto& v) { return v.name == f.vehicle; });
+    if (it == m.vehicles.end()) {
+      throw ConfigError("failure: " + quote_value(f.vehicle) + " is not a vehicle of the mission");
+    }
+    auto& at = dies_at_s[static_cast<std::size_t>(it - m.vehicles.begin())];
+    at = std::min(at, f.at_s);
+  }
 
   double task_sent_s = -1.0;
   double route_done_s = -1.0;
@@ -146,8 +182,10 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
       bus.advance_to(t);
       gs.take_inbox();
       for (std::size_t i = 0; i < agents.size(); ++i) {
-        if (t < m.vehicles[i].start_s) {  // not online yet: hears nothing, says nothing
+        if (t < m.vehicles[i].start_s || t >= dies_at_s[i]) {
+          // Not online yet, or dead: hears nothing, says nothing, drives nothing.
           ports[i]->take_inbox();
+          if (t >= dies_at_s[i]) hulls.set_command(i, {0.0, 0.0});
           continue;
         }
         const hull::HullKinematics k = hulls.kinematics(i);

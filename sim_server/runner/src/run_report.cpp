@@ -48,6 +48,14 @@ nlohmann::json run_to_json(const RunResult& r) {
                          {"mean_abs_speed_error_mps", number(f.mean_abs_speed_error_mps)},
                          {"string_stability_ratio", number(f.string_stability_ratio)}});
   }
+  nlohmann::json collision_events = nlohmann::json::array();
+  for (const auto& e : m.collision_events) {
+    collision_events.push_back({{"start_s", e.start_s},
+                                {"end_s", e.end_s},
+                                {"a", e.a},
+                                {"b", e.b},
+                                {"min_separation_m", number(e.min_separation_m)}});
+  }
   return {{"policy", behaviours::to_string(r.policy)},
           {"agents", r.agents},
           {"seed", r.seed},
@@ -56,6 +64,7 @@ nlohmann::json run_to_json(const RunResult& r) {
           {"per_agent", per_agent},
           {"min_separation_m", number(m.min_separation_m)},
           {"collisions", m.collisions},
+          {"collision_events", collision_events},
           {"convoy_formed", r.convoy_formed},
           {"chain", r.chain},
           {"sim_seconds", r.sim_seconds},
@@ -86,6 +95,11 @@ void print_run_table(const RunResult& r) {
       "({:.0f}x real time)\n\n",
       m.min_separation_m, m.collisions, r.sim_seconds, r.wall_seconds,
       r.sim_seconds / std::max(r.wall_seconds, 1e-9));
+  for (const auto& e : m.collision_events) {
+    fmt::print("collision: {} and {} at t = {:.1f}-{:.1f} s, {:.2f} m apart at closest\n", e.a, e.b,
+               e.start_s, e.end_s, e.min_separation_m);
+  }
+  if (!m.collision_events.empty()) fmt::print("\n");
   std::fflush(stdout);
 }
 
@@ -101,6 +115,12 @@ std::string csv_field(const std::string& text) {
   }
   out += '"';
   return out;
+}
+
+// The safety guard's say: "-" none, "slowed", "turned" (the course, perhaps the speed too).
+const char* guard_column(const DecisionSample& d) {
+  if (d.guard_turned) return "turned";
+  return d.guard_slowed ? "slowed" : "-";
 }
 
 }  // namespace
@@ -123,13 +143,17 @@ void write_run_csv(const std::filesystem::path& dir, const RunResult& r) {
     out.print(
         "t_s,vehicle,role,activity,halted,target,rank,follow_valid,queue_length,range_along_m,"
         "range_error_m,convoy_course_deg,convoy_speed_mps,helm_course_deg,helm_speed_mps,"
-        "objectives,all_stop_reason\n");
+        "commanded_course_deg,commanded_speed_mps,guard,objectives,all_stop_reason\n");
     for (const DecisionSample& d : r.decisions) {
-      out.print("{:.2f},{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.1f},{:.2f},{:.1f},{:.2f},{},{}\n",
-                d.t_s, d.vehicle, agent::to_string(d.role), fleet::to_string(d.activity),
-                d.halted ? 1 : 0, d.target, d.rank, d.follow_valid ? 1 : 0, d.queue_length,
-                d.range_along_m, d.range_error_m, d.convoy_course_deg, d.convoy_speed_mps,
-                d.helm_course_deg, d.helm_speed_mps, d.objectives, csv_field(d.all_stop_reason));
+      out.print(
+          "{:.2f},{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.1f},{:.2f},{:.1f},{:.2f},{:.1f},{:.2f},{"
+          "},{},"
+          "{}\n",
+          d.t_s, d.vehicle, agent::to_string(d.role), fleet::to_string(d.activity),
+          d.halted ? 1 : 0, d.target, d.rank, d.follow_valid ? 1 : 0, d.queue_length,
+          d.range_along_m, d.range_error_m, d.convoy_course_deg, d.convoy_speed_mps,
+          d.helm_course_deg, d.helm_speed_mps, d.commanded_course_deg, d.commanded_speed_mps,
+          guard_column(d), d.objectives, csv_field(d.all_stop_reason));
     }
   }
   auto out = fmt::output_file((dir / ("range_error_" + policy + ".csv")).string());

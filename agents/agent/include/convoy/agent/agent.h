@@ -31,6 +31,7 @@
 #include "convoy/behaviours/convoy_baseline.h"
 #include "convoy/behaviours/convoy_pd.h"
 #include "convoy/behaviours/op_region.h"
+#include "convoy/behaviours/safety_guard.h"
 #include "convoy/behaviours/waypoint.h"
 #include "convoy/fleet/fleet_port.h"
 #include "convoy/frontseat/frontseat.h"
@@ -61,6 +62,7 @@ struct AgentParams {
   auction::AuctionParams auction;
   frontseat::FrontseatParams frontseat;
   ReturnParams return_home;
+  behaviours::SafetyGuardParams safety_guard;
   /// A convoying follower with |r_e| within this is in range (its status' in_range).
   double in_range_tolerance_m = 4.0;
   double node_report_period_s = 0.5;
@@ -70,6 +72,10 @@ struct AgentParams {
   /// its participant gone: it leaves the chain and its follower closes up on the one ahead.
   /// It stays an obstacle where it was last seen.
   double peer_lost_timeout_s = 8.0;
+  /// A lost vehicle may have run on at its last speed this long before it stopped (report
+  /// period 0.5 s + stale-command timeout 1 s + coasting 1.3 s), and at least half as long
+  /// (coasting): it is an obstacle along that stretch of its heading.
+  double lost_run_on_s = 3.0;
   void validate() const;  ///< throws convoy::ConfigError
 };
 
@@ -101,6 +107,11 @@ struct AgentSnapshot {
   bool route_complete = false;  ///< leader: the waypoint behaviour finished
   fleet::Activity activity = fleet::Activity::kIdle;
   std::uint32_t last_command_id = 0;  ///< the last ground command applied
+  /// What went to the frontseat, after the safety guard and any stop rule.
+  double commanded_course_deg = 0.0;
+  double commanded_speed_mps = 0.0;
+  bool guard_slowed = false;  ///< the safety guard slowed the helm's speed this tick
+  bool guard_turned = false;  ///< ... or turned to another course
 };
 
 class Agent {

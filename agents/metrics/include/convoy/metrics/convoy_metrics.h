@@ -83,6 +83,15 @@ struct SeriesPoint {
   bool in_range = false;
 };
 
+/// One pair's entry into collision (closer than MetricsParams::collision_distance_m), for
+/// finding out who collided, when and how close they came.
+struct CollisionEvent {
+  double start_s = 0.0;           ///< first sample of the pair inside the distance
+  double end_s = 0.0;             ///< last sample inside it
+  std::string a, b;               ///< the two vehicles' names, a before b in convoy order
+  double min_separation_m = 0.0;  ///< closest the pair came during the event
+};
+
 struct ConvoyMetrics {
   double leader_path_length_m = 0.0;       ///< L_0
   std::vector<FollowerMetrics> followers;  ///< followers[k-1] is follower k
@@ -91,6 +100,7 @@ struct ConvoyMetrics {
   double all_ptic = 0.0;          ///< fraction of samples with every follower in range at once
   double min_separation_m = 0.0;  ///< closest any two vehicles came, leader included
   int collisions = 0;  ///< pair entries into collision; a pair already in one at t0 counts
+  std::vector<CollisionEvent> collision_events;  ///< one per counted collision, by start time
   std::vector<std::vector<SeriesPoint>> series;  ///< series[k-1][i]: follower k, sample i
   std::vector<bool> all_in_range;                ///< per sample: every follower in range
   std::vector<double> times_s;                   ///< per sample

@@ -29,11 +29,24 @@ struct ScheduledCommand {
 /// convoy_bench's --command takes it. Throws convoy::ConfigError naming `key` and the text.
 ScheduledCommand parse_scheduled_command(const std::string& text, const std::string& key);
 
+/// A vehicle whose autonomy dies at a sim time (a killed agent process): from then on its hull
+/// gets zero thrust and it neither hears nor says anything.
+struct ScheduledFailure {
+  std::string vehicle;
+  double at_s = 0.0;
+};
+
+/// Parses "VEHICLE@T" (T sim seconds >= 0), as convoy_bench's --kill takes it. Throws
+/// convoy::ConfigError naming `key` and the text.
+ScheduledFailure parse_scheduled_failure(const std::string& text, const std::string& key);
+
 /// The mission's options (mission_options.h) and how to run it.
 struct RunOptions : mission::MissionOptions {
   double sample_period_s = 0.5;  ///< track sampling for the metrics
   /// Ground commands to send, in any order (each gets a command id if it has none).
   std::vector<ScheduledCommand> commands;
+  /// Agents that die during the run; a name not in the mission is a ConfigError.
+  std::vector<ScheduledFailure> failures;
   /// Run to the mission's duration even after the leader finished its route (to watch a
   /// return home, say).
   bool run_full_duration = false;
@@ -62,6 +75,10 @@ struct DecisionSample {
   double convoy_speed_mps = 0.0;
   double helm_course_deg = 0.0;  ///< what the helm chose from every objective
   double helm_speed_mps = 0.0;
+  double commanded_course_deg = 0.0;  ///< what went to the frontseat (safety guard, stops)
+  double commanded_speed_mps = 0.0;
+  bool guard_slowed = false;    ///< the safety guard slowed the helm's speed
+  bool guard_turned = false;    ///< ... or turned to another course
   int objectives = 0;           ///< behaviours that spoke
   std::string all_stop_reason;  ///< empty unless the helm stopped the vehicle
 };

@@ -1,0 +1,185 @@
+#include "convoy/behaviours/safety_guard.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "convoy/common/angles.h"
+#include "convoy/common/validation.h"
+
+namespace convoy::behaviours {
+namespace {
+
+using helm::Contact;
+using helm::OwnNav;
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+Contact contact(double x_m, double y_m, double heading_deg = 0.0, double speed_mps = 0.0,
+                double stamp_s = 0.0) {
+  return Contact{"k", x_m, y_m, heading_deg, speed_mps, stamp_s};
+}
+
+OwnNav own(double heading_deg, double speed_mps) {
+  OwnNav n;
+  n.heading_deg = heading_deg;
+  n.speed_mps = speed_mps;
+  return n;
+}
+
+TEST(SafetyGuard, LeavesTheDecisionAloneWithNobodyInReach) {
+  const SafetyGuardParams p;
+  const GuardResult g = guard_motion(p, 0.0, own(0.0, 1.5), 0.0, 1.7, {contact(0.0, 60.0)});
+  EXPECT_DOUBLE_EQ(g.course_deg, 0.0);
+  EXPECT_DOUBLE_EQ(g.speed_mps, 1.7);
+  EXPECT_FALSE(g.slowed);
+  EXPECT_FALSE(g.turned);
+  EXPECT_TRUE(std::isinf(g.predicted_min_separation_m));
+}
+
+TEST(SafetyGuard, LeavesACourseThatPassesClearAlone) {
+  // A hull 10 m north, 6 m east; driving north at 1.5 m/s passes it 6 m off.
+  const SafetyGuardParams p;
+  const GuardResult g = guard_motion(p, 0.0, own(0.0, 1.5), 0.0, 1.5, {contact(6.0, 10.0)});
+  EXPECT_DOUBLE_EQ(g.speed_mps, 1.5);
+  EXPECT_FALSE(g.slowed);
+  EXPECT_NEAR(g.predicted_min_separation_m, 6.0, 0.01);  // sampled every step_s
+}
+
+TEST(SafetyGuard, SlowsForAHullStoppedAheadAndStopsShortOfIt) {
+  // A hull holding still 6 m dead ahead: 1.5 m/s would hit it within the horizon; the guard
+  // slows down on the same course to a speed that stays 2.5 m off.
+  const SafetyGuardParams p;
+  const GuardResult g = guard_motion(p, 0.0, own(0.0, 0.5), 0.0, 1.5, {contact(0.0, 6.0)});
+  EXPECT_DOUBLE_EQ(g.course_deg, 0.0);
+  EXPECT_LT(g.speed_mps, 1.5);
+  EXPECT_TRUE(g.slowed);
+  EXPECT_GE(g.predicted_min_separation_m, p.clear_distance_m);
+}
+
+TEST(SafetyGuard, TurnsWhenSlowingDownDoesNotHelp) {
+  // Head on: a hull 11 m ahead comes straight at us at 1 m/s. Only a crawl keeps it off within
+  // the horizon (and then it runs into us later), so the guard takes the nearest course that
+  // passes clear.
+  const SafetyGuardParams p;
+  const GuardResult g =
+      guard_motion(p, 0.0, own(0.0, 1.2), 0.0, 1.2, {contact(0.0, 11.0, 180.0, 1.0)});
+  EXPECT_TRUE(g.turned);
+  EXPECT_GT(g.speed_mps, p.creep_speed_mps);
+  EXPECT_GE(g.predicted_min_separation_m, p.clear_distance_m);
+  EXPECT_GE(std::abs(wrap_deg_180(g.course_deg)), p.course_step_deg);
+  EXPECT_LT(std::abs(wrap_deg_180(g.course_deg)), 90.0);
+}
+
+TEST(SafetyGuard, AStoppedHullTooCloseAheadToTurnAwayFromMeansCreepingUpOnIt) {
+  // 3 m behind a hull that holds still: a Heron cannot turn away in that room even at a
+  // crawl, so the guard keeps the course at a speed that stays 2 m off.
+  const SafetyGuardParams p;
+  const GuardResult g = guard_motion(p, 0.0, own(0.0, 0.0), 0.0, 1.2, {contact(0.0, 3.0)});
+  EXPECT_FALSE(g.turned);
+  EXPECT_TRUE(g.slowed);
+  EXPECT_LE(g.speed_mps, p.creep_speed_mps);
+  EXPECT_GE(g.predicted_min_separation_m, p.clear_distance_m);
+  // 4 m behind it there is room to turn away at a crawl.
+  const GuardResult room = guard_motion(p, 0.0, own(0.0, 0.0), 0.0, 1.2, {contact(0.0, 4.0)});
+  EXPECT_TRUE(room.turned);
+  EXPECT_GE(room.speed_mps, p.creep_speed_mps);
+  EXPECT_GE(room.predicted_min_separation_m, p.clear_distance_m);
+}
+
+TEST(SafetyGuard, DeadReckonsAContactAcrossTheBow) {
+  // A contact crossing from the west at 1.5 m/s, reported 2 s ago 14 m west of the point
+  // 8 m ahead: now 11 m west of it, and it crosses our track when we would be there.
+  const SafetyGuardParams p;
+  const std::vector<Contact> crossing = {contact(-14.0, 8.0, 90.0, 1.5, -2.0)};
+  const GuardResult g = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, crossing);
+  EXPECT_TRUE(g.slowed || g.turned);
+  // The same contact reported too long ago is not predicted.
+  const std::vector<Contact> stale = {contact(-14.0, 8.0, 90.0, 1.5, -6.0)};
+  EXPECT_FALSE(guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, stale).slowed);
+}
+
+TEST(SafetyGuard, AHullAlreadyCloseMayBeLeftButNotApproached) {
+  // 2 m off the beam, inside the clear distance: running on in parallel keeps the range (not
+  // closer) and is left alone; turning toward it is not.
+  const SafetyGuardParams p;
+  const std::vector<Contact> beside = {contact(2.0, 0.0, 0.0, 1.0)};
+  const GuardResult parallel = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, beside);
+  EXPECT_FALSE(parallel.slowed);
+  EXPECT_FALSE(parallel.turned);
+  const GuardResult toward = guard_motion(p, 0.0, own(0.0, 1.0), 60.0, 1.0, beside);
+  EXPECT_TRUE(toward.slowed || toward.turned);
+}
+
+TEST(SafetyGuard, MayTurnAwayPastAHullCloseOffTheBow) {
+  // 2 m off the bow, 45 deg to port, still: turning to starboard passes it at more than the
+  // escape distance and ends farther off, so that is clear although it closes at first.
+  const SafetyGuardParams p;
+  const double off = 2.0 / std::sqrt(2.0);
+  const GuardResult g =
+      guard_motion(p, 0.0, own(0.0, 1.0), 90.0, 1.0, {contact(-off, off, 0.0, 0.0)});
+  EXPECT_FALSE(g.slowed);
+  EXPECT_FALSE(g.turned);
+}
+
+TEST(SafetyGuard, NeverSpeedsUpOrTurnsWhenDisabled) {
+  SafetyGuardParams p;
+  p.enabled = false;
+  const GuardResult g = guard_motion(p, 0.0, own(0.0, 1.5), 0.0, 1.5, {contact(0.0, 3.0)});
+  EXPECT_DOUBLE_EQ(g.speed_mps, 1.5);
+  EXPECT_FALSE(g.slowed);
+}
+
+TEST(SafetyGuard, SkipsUnusableContactsAndOwnNav) {
+  const SafetyGuardParams p;
+  const std::vector<Contact> bad = {contact(kNan, 3.0), contact(0.0, 3.0, 0.0, -1.0),
+                                    contact(0.0, 3.0, kNan, 1.0)};
+  EXPECT_FALSE(guard_motion(p, 0.0, own(0.0, 1.5), 0.0, 1.5, bad).slowed);
+  OwnNav lost = own(0.0, 1.5);
+  lost.x_m = kNan;
+  EXPECT_DOUBLE_EQ(guard_motion(p, 0.0, lost, 0.0, 1.5, {contact(0.0, 3.0)}).speed_mps, 1.5);
+}
+
+TEST(SafetyGuard, NothingClearGivesTheLargestSeparationFound) {
+  // Boxed in by four hulls 1.5 m away, still: no move keeps them all off, and standing still
+  // keeps them where they are.
+  const SafetyGuardParams p;
+  const std::vector<Contact> box = {contact(0.0, 1.5), contact(1.5, 0.0), contact(0.0, -1.5),
+                                    contact(-1.5, 0.0)};
+  const GuardResult g = guard_motion(p, 0.0, own(0.0, 0.0), 0.0, 1.0, box);
+  EXPECT_DOUBLE_EQ(g.course_deg, 0.0);
+  EXPECT_DOUBLE_EQ(g.speed_mps, 0.0);
+  EXPECT_TRUE(g.slowed);
+  EXPECT_NEAR(g.predicted_min_separation_m, 1.5, 1e-9);
+  // Head on at 8 m and 2.2 m/s closing: even the best turn passes inside the clear distance,
+  // but it passes wider than stopping in its way would.
+  const std::vector<Contact> head_on = {contact(0.0, 8.0, 180.0, 1.0)};
+  const GuardResult turn = guard_motion(p, 0.0, own(0.0, 1.2), 0.0, 1.2, head_on);
+  EXPECT_TRUE(turn.turned);
+  EXPECT_LT(turn.predicted_min_separation_m, p.clear_distance_m);
+  EXPECT_GT(turn.predicted_min_separation_m, 1.2);
+}
+
+TEST(SafetyGuard, ValidationNamesTheField) {
+  SafetyGuardParams p;
+  p.clear_distance_m = -1.0;
+  EXPECT_THROW(p.validate(), ConfigError);
+  p = {};
+  p.escape_distance_m = 3.0;  // above clear_distance_m
+  try {
+    p.validate();
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("safety_guard.escape_distance_m"), std::string::npos)
+        << e.what();
+  }
+  p = {};
+  p.step_s = 20.0;
+  EXPECT_THROW(p.validate(), ConfigError);
+}
+
+}  // namespace
+}  // namespace convoy::behaviours
