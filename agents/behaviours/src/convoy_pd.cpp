@@ -277,11 +277,16 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
                                                          follow_.speed_error_mps, rank_, fresh);
     // The target may stray off its own trail (a loop, an avoidance manoeuvre): never close in
     // on it in a straight line either. A target that close behind us (the convoy still
-    // forming) is not run into by going on; stopping would block its way forward.
+    // forming) is not run into by going on, and stopping would block its way forward: clear
+    // the way at the empty-queue speed instead.
     const double off_bow_deg =
         wrap_deg_180(bearing_deg(tx - nav.x_m, ty - nav.y_m) - nav.heading_deg);
-    if (std::hypot(tx - nav.x_m, ty - nav.y_m) <= params_.full_stop_range_m &&
-        std::abs(off_bow_deg) < 90.0) {
+    const double straight_m = std::hypot(tx - nav.x_m, ty - nav.y_m);
+    if (std::abs(off_bow_deg) >= 90.0 && straight_m <= params_.full_stop_range_m) {
+      follow_.desired_speed_mps =
+          std::max(follow_.desired_speed_mps,
+                   params_.empty_queue_speed_fraction * params_.nominal_speed_mps);
+    } else if (straight_m <= params_.full_stop_range_m) {
       follow_.desired_speed_mps = 0.0;
     }
     const fleet::TrajectoryPoint* aim = &next;

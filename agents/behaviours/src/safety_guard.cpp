@@ -75,12 +75,14 @@ class Predictor {
       heading += turn;
       u = u_next;
       const double t = i * p_.step_s;
-      for (std::size_t k = 0; k < near_.size(); ++k) {
+      for (std::size_t k = 0; k < near_.size(); ++k) {  // squared here, rooted below
         const Moving& c = near_[k];
-        min_d_[k] =
-            std::min(min_d_[k], std::hypot(c.x_m + c.vx_mps * t - x, c.y_m + c.vy_mps * t - y));
+        const double dx = c.x_m + c.vx_mps * t - x;
+        const double dy = c.y_m + c.vy_mps * t - y;
+        min_d_[k] = std::min(min_d_[k], dx * dx + dy * dy);
       }
     }
+    for (double& d : min_d_) d = std::sqrt(d);
     clear = true;
     double closest = kInf;
     for (std::size_t k = 0; k < near_.size(); ++k) {
