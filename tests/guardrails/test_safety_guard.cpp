@@ -125,6 +125,22 @@ TEST(SafetyGuard, MayTurnAwayPastAHullCloseOffTheBow) {
   EXPECT_FALSE(g.turned);
 }
 
+TEST(SafetyGuard, AHullJustOutsideTheClearDistanceDoesNotBoxAVesselIn) {
+  // Seen in a DDS run: a returning vehicle stopped 2.07 m from a hull at its home, 61 deg off
+  // the bow, with another 3.7 m astern. Every way out passes the near hull at 1.6-1.9 m, and
+  // standing still was the only "clear" move: it stayed there for good. Within the escape
+  // range a move that stays off by the (rising) escape floor and opens the range is clear.
+  const SafetyGuardParams p;
+  OwnNav nav = own(135.0, 0.0);
+  nav.x_m = 39.37;
+  nav.y_m = -4.1;
+  const std::vector<Contact> homes = {contact(36.52, -1.78, 228.0), contact(38.78, -6.08, 284.0),
+                                      contact(45.38, -1.86, 174.0)};
+  const GuardResult g = guard_motion(p, 0.0, nav, 278.0, 1.0, homes);
+  EXPECT_GT(g.speed_mps, p.creep_speed_mps);
+  EXPECT_GE(g.predicted_min_separation_m, p.escape_distance_m);
+}
+
 TEST(SafetyGuard, NeverSpeedsUpOrTurnsWhenDisabled) {
   SafetyGuardParams p;
   p.enabled = false;

@@ -340,6 +340,33 @@ TEST(ConvoyMetrics, CollisionsCountOncePerEntry) {
   }
 }
 
+TEST(MeasureSeparation, CoversAnyTracksInAnyOrder) {
+  const int n = 3;
+  const std::vector<VehicleTrack> tracks = {
+      make_track("a", n, 1.0,
+                 [](int) {
+                   return TrackSample{0.0, 0.0, 0.0, 0.0, 0.0};
+                 }),
+      make_track("b", n, 1.0,
+                 [](int i) {
+                   return TrackSample{0.0, 10.0 - 4.8 * i, 0.0, 0.0, 0.0};
+                 }),
+      make_track("c", n, 1.0, [](int) {
+        return TrackSample{0.0, 50.0, 0.0, 0.0, 0.0};
+      })};
+  const SeparationSummary s = measure_separation(tracks, 1.0);
+  EXPECT_NEAR(s.min_separation_m, 0.4, 1e-12);
+  ASSERT_EQ(s.collisions, 1);
+  EXPECT_EQ(s.collision_events[0].a, "a");
+  EXPECT_EQ(s.collision_events[0].b, "b");
+  EXPECT_DOUBLE_EQ(s.collision_events[0].start_s, 2.0);
+  const SeparationSummary reversed = measure_separation({tracks[2], tracks[1], tracks[0]}, 1.0);
+  EXPECT_NEAR(reversed.min_separation_m, 0.4, 1e-12);
+  EXPECT_EQ(reversed.collisions, 1);
+  EXPECT_TRUE(std::isinf(measure_separation({tracks[0]}, 1.0).min_separation_m));
+  EXPECT_THROW(measure_separation(tracks, -1.0), ConfigError);
+}
+
 TEST(ConvoyMetrics, MinSeparationCoversEveryPairIncludingTheLeader) {
   const std::vector<VehicleTrack> convoy = {
       make_track("lead", 3, 1.0,

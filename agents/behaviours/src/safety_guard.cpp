@@ -15,6 +15,9 @@ void SafetyGuardParams::validate(const std::string& p) const {
   if (escape_distance_m > clear_distance_m) {
     fail_config(p + ".escape_distance_m", escape_distance_m, "must be <= clear_distance_m");
   }
+  if (escape_range_m < clear_distance_m) {
+    fail_config(p + ".escape_range_m", escape_range_m, "must be >= clear_distance_m");
+  }
   require_positive(p + ".horizon_s", horizon_s);
   require_positive(p + ".step_s", step_s);
   if (step_s > horizon_s) fail_config(p + ".step_s", step_s, "must be <= horizon_s");
@@ -90,8 +93,15 @@ class Predictor {
       closest = std::min(closest, min_d_[k]);
       if (min_d_[k] >= std::min(p_.clear_distance_m, c.range_m - kNoCloserSlackM)) continue;
       const double end_d = std::hypot(c.x_m + c.vx_mps * end_t - x, c.y_m + c.vy_mps * end_t - y);
+      // The escape's floor rises from escape_distance_m inside the clear distance to the clear
+      // distance itself at escape_range_m, so that a step in range never flips the verdict.
+      const double band_m = p_.escape_range_m - p_.clear_distance_m;
+      const double rise =
+          band_m > 0.0 ? std::clamp((c.range_m - p_.clear_distance_m) / band_m, 0.0, 1.0) : 0.0;
+      const double floor_m =
+          p_.escape_distance_m + rise * (p_.clear_distance_m - p_.escape_distance_m);
       const bool escapes =
-          c.range_m < p_.clear_distance_m && min_d_[k] >= p_.escape_distance_m && end_d > c.range_m;
+          c.range_m < p_.escape_range_m && min_d_[k] >= floor_m && end_d > c.range_m;
       if (!escapes) clear = false;
     }
     return closest;

@@ -103,6 +103,52 @@ void MetricsParams::validate(const std::string& p) const {
   require_positive(p + ".max_cross_track_m", max_cross_track_m);
 }
 
+namespace {
+
+// Tracks already validated.
+SeparationSummary separation_of(const std::vector<VehicleTrack>& tracks,
+                                double collision_distance_m) {
+  SeparationSummary out;
+  out.min_separation_m = kInf;
+  const std::size_t vehicles = tracks.size();
+  if (vehicles < 2) return out;
+  // Pairs (a, b), a < b, in row-major order.
+  std::vector<bool> pair_in_collision(vehicles * (vehicles - 1) / 2, false);
+  std::vector<std::size_t> open_event(pair_in_collision.size(), 0);  // index in collision_events
+  for (std::size_t i = 0; i < tracks.front().samples.size(); ++i) {
+    const double t_s = tracks.front().samples[i].t_s;
+    std::size_t pair = 0;
+    for (std::size_t a = 0; a < vehicles; ++a) {
+      for (std::size_t b = a + 1; b < vehicles; ++b, ++pair) {
+        const double d = distance_m(tracks[a].samples[i], tracks[b].samples[i]);
+        out.min_separation_m = std::min(out.min_separation_m, d);
+        const bool colliding = d < collision_distance_m;
+        if (colliding && !pair_in_collision[pair]) {
+          ++out.collisions;
+          open_event[pair] = out.collision_events.size();
+          out.collision_events.push_back({t_s, t_s, tracks[a].name, tracks[b].name, d});
+        } else if (colliding) {
+          CollisionEvent& e = out.collision_events[open_event[pair]];
+          e.end_s = t_s;
+          e.min_separation_m = std::min(e.min_separation_m, d);
+        }
+        pair_in_collision[pair] = colliding;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+SeparationSummary measure_separation(const std::vector<VehicleTrack>& tracks,
+                                     double collision_distance_m) {
+  require_non_negative("collision_distance_m", collision_distance_m);
+  if (tracks.size() < 2) return separation_of(tracks, collision_distance_m);
+  validate_tracks(tracks);
+  return separation_of(tracks, collision_distance_m);
+}
+
 ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_order,
                                      const MetricsParams& params) {
   params.validate();
@@ -130,11 +176,6 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
   std::vector<double> max_abs_re(followers, 0.0);
   std::vector<double> sum_abs_ue(followers, 0.0);
   std::size_t all_in_range_count = 0;
-
-  // Pairs (a, b), a < b, in row-major order.
-  std::vector<bool> pair_in_collision(vehicles * (vehicles - 1) / 2, false);
-  std::vector<std::size_t> open_event(pair_in_collision.size(), 0);  // index in collision_events
-  out.min_separation_m = kInf;
 
   for (std::size_t i = 0; i < samples; ++i) {
     const TrackSample& lead = leader.samples[i];
@@ -172,27 +213,12 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
     out.times_s.push_back(lead.t_s);
     out.all_in_range.push_back(all_in);
     if (all_in) ++all_in_range_count;
-
-    std::size_t pair = 0;
-    for (std::size_t a = 0; a < vehicles; ++a) {
-      for (std::size_t b = a + 1; b < vehicles; ++b, ++pair) {
-        const double d = distance_m(convoy_order[a].samples[i], convoy_order[b].samples[i]);
-        out.min_separation_m = std::min(out.min_separation_m, d);
-        const bool colliding = d < params.collision_distance_m;
-        if (colliding && !pair_in_collision[pair]) {
-          ++out.collisions;
-          open_event[pair] = out.collision_events.size();
-          out.collision_events.push_back(
-              {lead.t_s, lead.t_s, convoy_order[a].name, convoy_order[b].name, d});
-        } else if (colliding) {
-          CollisionEvent& e = out.collision_events[open_event[pair]];
-          e.end_s = lead.t_s;
-          e.min_separation_m = std::min(e.min_separation_m, d);
-        }
-        pair_in_collision[pair] = colliding;
-      }
-    }
   }
+
+  SeparationSummary sep = separation_of(convoy_order, params.collision_distance_m);
+  out.min_separation_m = sep.min_separation_m;
+  out.collisions = sep.collisions;
+  out.collision_events = std::move(sep.collision_events);
 
   const double n = static_cast<double>(samples);
   const double leader_turning_deg = total_turning_deg(leader);

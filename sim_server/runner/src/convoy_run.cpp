@@ -244,6 +244,14 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
         r.tracks.begin(), r.tracks.begin() + static_cast<std::ptrdiff_t>(r.chain.size()));
     r.metrics = metrics::compute_convoy_metrics(ordered, mp);
   }
+  // Every hull can collide, in the convoy or not (a returned vehicle, one that never joined).
+  if (r.tracks.size() >= 2 && !r.tracks.front().samples.empty()) {
+    metrics::SeparationSummary sep =
+        metrics::measure_separation(r.tracks, metrics::MetricsParams{}.collision_distance_m);
+    r.metrics.min_separation_m = sep.min_separation_m;
+    r.metrics.collisions = sep.collisions;
+    r.metrics.collision_events = std::move(sep.collision_events);
+  }
   r.decisions = std::move(decisions);
   r.bus = bus.counters();
   r.wall_seconds =

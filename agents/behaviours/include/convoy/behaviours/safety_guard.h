@@ -20,11 +20,15 @@ namespace convoy::behaviours {
 struct SafetyGuardParams {
   bool enabled = true;
   /// A candidate is clear when no contact comes closer than this within horizon_s. For a
-  /// contact already closer it is clear when it comes no closer still, or when it stays at
-  /// least escape_distance_m off and ends the horizon farther off than now (turning away
-  /// from a hull close ahead takes the bow past it first).
+  /// contact already closer it is clear when it comes no closer still. For a contact within
+  /// escape_range_m it is also clear when it stays at least escape_distance_m off and ends the
+  /// horizon farther off than now: turning away from a hull close ahead takes the bow past it
+  /// first. Between clear_distance_m and escape_range_m that floor rises linearly to
+  /// clear_distance_m (with the escape only inside clear_distance_m, a hull held at 2.07 m,
+  /// just outside, could move nowhere and stayed boxed in for good).
   double clear_distance_m = 2.0;
   double escape_distance_m = 1.3;
+  double escape_range_m = 3.0;
   double horizon_s = 8.0;
   double step_s = 0.25;  ///< prediction step
   /// Own speed in the prediction moves from the current speed to the candidate one with this

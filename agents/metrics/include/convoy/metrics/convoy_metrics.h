@@ -92,6 +92,19 @@ struct CollisionEvent {
   double min_separation_m = 0.0;  ///< closest the pair came during the event
 };
 
+/// How close every pair of hulls came over a run.
+struct SeparationSummary {
+  double min_separation_m = 0.0;  ///< +inf with fewer than two tracks
+  int collisions = 0;             ///< pair entries into collision; in one at t0 counts
+  std::vector<CollisionEvent> collision_events;  ///< one per counted collision, by start time
+};
+
+/// Separation of every pair of tracks, in or out of the convoy, at each sample. Tracks as for
+/// compute_convoy_metrics (same sample times, finite fields), but any order and any count;
+/// throws std::invalid_argument the same way when they are not.
+SeparationSummary measure_separation(const std::vector<VehicleTrack>& tracks,
+                                     double collision_distance_m);
+
 struct ConvoyMetrics {
   double leader_path_length_m = 0.0;       ///< L_0
   std::vector<FollowerMetrics> followers;  ///< followers[k-1] is follower k
