@@ -29,7 +29,6 @@ void SafetyGuardParams::validate(const std::string& p) const {
   require_non_negative(p + ".creep_speed_mps", creep_speed_mps);
   require_in_range(p + ".course_step_deg", course_step_deg, 0.1, 90.0);
   require_positive(p + ".contact_timeout_s", contact_timeout_s);
-  require_non_negative(p + ".max_dead_reckon_s", max_dead_reckon_s);
 }
 
 namespace {
@@ -136,12 +135,11 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
     const double age_s = now_s - c.stamp_s;
     if (!(age_s <= params.contact_timeout_s)) continue;
     const double rad = deg_to_rad(c.heading_deg);
-    double vx = c.speed_mps * std::sin(rad);
-    double vy = c.speed_mps * std::cos(rad);
-    const double dt = std::clamp(age_s, 0.0, params.max_dead_reckon_s);
+    const double vx = c.speed_mps * std::sin(rad);
+    const double vy = c.speed_mps * std::cos(rad);
+    const double dt = std::max(age_s, 0.0);
     const double x = c.x_m + vx * dt;
     const double y = c.y_m + vy * dt;
-    if (age_s > params.max_dead_reckon_s) vx = vy = 0.0;  // silent that long: stopped there
     const double range = std::hypot(x - nav.x_m, y - nav.y_m);
     // Out of reach within the horizon whatever either does.
     if (range > params.clear_distance_m + (top_speed + c.speed_mps) * params.horizon_s) continue;

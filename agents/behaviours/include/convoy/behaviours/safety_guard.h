@@ -46,14 +46,8 @@ struct SafetyGuardParams {
   /// for another course, at this speed or more: waiting there could last for ever, as the
   /// helm keeps asking for it.
   double creep_speed_mps = 0.2;
-  double course_step_deg = 5.0;  ///< other courses are tried this far apart, nearest first
-  /// Contacts with older reports are not predicted. Longer than the agent's 8 s to declare a
-  /// silent vehicle lost: a hull that went silent must not vanish from the guard meanwhile
-  /// (a follower drove up to its dead target blind in those seconds and was boxed in).
-  double contact_timeout_s = 10.0;
-  /// A contact is dead-reckoned at its reported speed for at most this long, then taken to
-  /// have stopped there (as a lost vehicle's wreck is, agent.h lost_run_on_s).
-  double max_dead_reckon_s = 3.0;
+  double course_step_deg = 5.0;    ///< other courses are tried this far apart, nearest first
+  double contact_timeout_s = 5.0;  ///< contacts with older reports are not predicted
   void validate(const std::string& prefix = "safety_guard") const;  ///< ConfigError
 };
 
