@@ -179,5 +179,47 @@ TEST(FrontseatParams, BadValuesThrowNamingKey) {
   EXPECT_EQ(msg(p), "frontseat.control_period_s = nan: must be a finite number");
 }
 
+TEST(Frontseat, PivotsOnTheSpotTowardsTheHelmsHeadingThenDrivesAsUsual) {
+  const FrontseatParams p;
+  Frontseat fs(p);
+  fs.set_pivot(true);
+  fs.set_nav(0.0, 0.0, 0.0);
+  fs.set_helm(90.0, 0.0, 0.0);  // to starboard: port thruster ahead, starboard astern
+  FrontseatOutput out = fs.update(0.0);
+  EXPECT_EQ(out.status, FrontseatStatus::kActive);
+  EXPECT_DOUBLE_EQ(out.thrusters.left_pct, p.pivot_forward_pct);
+  EXPECT_DOUBLE_EQ(out.thrusters.right_pct, -p.pivot_reverse_pct);
+  fs.set_helm(270.0, 0.0, 0.1);  // to port
+  out = fs.update(0.1);
+  EXPECT_DOUBLE_EQ(out.thrusters.left_pct, -p.pivot_reverse_pct);
+  EXPECT_DOUBLE_EQ(out.thrusters.right_pct, p.pivot_forward_pct);
+  // Within pivot_done_deg: the usual chain, here zero speed and so zero thrust.
+  fs.set_helm(p.pivot_done_deg - 1.0, 0.0, 0.2);
+  out = fs.update(0.2);
+  EXPECT_EQ(out.status, FrontseatStatus::kZeroSpeed);
+  EXPECT_DOUBLE_EQ(out.thrusters.left_pct, 0.0);
+  // Off, or with no reverse configured, never a negative input.
+  fs.set_helm(90.0, 0.0, 0.3);
+  fs.set_pivot(false);
+  EXPECT_DOUBLE_EQ(fs.update(0.3).thrusters.right_pct, 0.0);
+  FrontseatParams no_reverse;
+  no_reverse.pivot_reverse_pct = 0.0;
+  Frontseat fs2(no_reverse);
+  fs2.set_pivot(true);
+  fs2.set_nav(0.0, 0.0, 0.0);
+  fs2.set_helm(90.0, 0.5, 0.0);
+  out = fs2.update(0.0);
+  EXPECT_GE(out.thrusters.left_pct, 0.0);
+  EXPECT_GE(out.thrusters.right_pct, 0.0);
+}
+
+TEST(Frontseat, APivotStillStopsOnStaleInputs) {
+  Frontseat fs(FrontseatParams{});
+  fs.set_pivot(true);
+  fs.set_nav(0.0, 0.0, 0.0);
+  fs.set_helm(90.0, 0.0, 0.0);
+  EXPECT_EQ(fs.update(5.0).status, FrontseatStatus::kStaleHelm);
+}
+
 }  // namespace
 }  // namespace convoy::frontseat

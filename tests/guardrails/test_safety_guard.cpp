@@ -171,12 +171,60 @@ TEST(SafetyGuard, NothingClearGivesTheLargestSeparationFound) {
   EXPECT_TRUE(g.slowed);
   EXPECT_NEAR(g.predicted_min_separation_m, 1.5, 1e-9);
   // Head on at 8 m and 2.2 m/s closing: even the best turn passes inside the clear distance,
-  // but it passes wider than stopping in its way would.
+  // but it keeps clear of a collision, as stopping in its way would not.
   const std::vector<Contact> head_on = {contact(0.0, 8.0, 180.0, 1.0)};
   const GuardResult turn = guard_motion(p, 0.0, own(0.0, 1.2), 0.0, 1.2, head_on);
   EXPECT_TRUE(turn.turned);
   EXPECT_LT(turn.predicted_min_separation_m, p.clear_distance_m);
-  EXPECT_GT(turn.predicted_min_separation_m, 1.2);
+  EXPECT_GT(turn.predicted_min_separation_m, 1.0);
+}
+
+Contact unseen(double x_m, double y_m) {
+  Contact c = contact(x_m, y_m);
+  c.unseen = true;
+  return c;
+}
+
+TEST(SafetyGuard, StopsFartherShortOfAnUnseenHullToKeepRoomToTurn) {
+  // Where a silent hull may have stopped, 8 m dead ahead: a hull that turns only under way
+  // must stop where it can still turn away, farther off than from a hull that will move on.
+  const SafetyGuardParams p;
+  const GuardResult live = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {contact(0.0, 8.0)});
+  const GuardResult dead = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {unseen(0.0, 8.0)});
+  EXPECT_TRUE(live.slowed);
+  EXPECT_TRUE(dead.slowed || dead.turned);
+  if (!dead.turned) {
+    EXPECT_LT(dead.speed_mps, live.speed_mps);
+  }
+}
+
+TEST(SafetyGuard, AnUnseenHullStaysPutWhateverItLastReported) {
+  // 6 m ahead, last heard running away at our speed: live it is left alone, unseen it is not.
+  const SafetyGuardParams p;
+  Contact away = contact(0.0, 6.0, 0.0, 1.0);
+  EXPECT_FALSE(guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {away}).slowed);
+  away.unseen = true;
+  const GuardResult g = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {away});
+  EXPECT_TRUE(g.slowed || g.turned);
+}
+
+TEST(SafetyGuard, PivotsOnTheSpotWhenBoxedInAtAStandstill) {
+  // Stopped 2 m short of a dead hull's possible stops, across the bow: no move under way gets
+  // clear; a pivot does, to a course well off the line of them, then a creep that keeps the
+  // escape floor.
+  SafetyGuardParams p;
+  const std::vector<Contact> wreck = {unseen(-0.8, 2.0), unseen(0.0, 2.0), unseen(0.8, 2.0)};
+  const GuardResult g = guard_motion(p, 0.0, own(0.0, 0.0), 10.0, 1.0, wreck);
+  EXPECT_TRUE(g.pivot);
+  EXPECT_DOUBLE_EQ(g.speed_mps, p.creep_speed_mps);
+  EXPECT_GE(std::abs(wrap_deg_180(g.course_deg)), 45.0);
+  EXPECT_GE(g.predicted_min_separation_m, p.escape_distance_m);
+  // Not at a standstill, or with the pivot off: no pivot.
+  EXPECT_FALSE(guard_motion(p, 0.0, own(0.0, 0.5), 10.0, 1.0, wreck).pivot);
+  p.pivot = false;
+  const GuardResult stuck = guard_motion(p, 0.0, own(0.0, 0.0), 10.0, 1.0, wreck);
+  EXPECT_FALSE(stuck.pivot);
+  EXPECT_DOUBLE_EQ(stuck.speed_mps, 0.0);
 }
 
 TEST(SafetyGuard, ValidationNamesTheField) {

@@ -149,15 +149,16 @@ TEST(HeronHull, WindPushesDownwindAndTheBowFallsOff) {
 }
 
 TEST(HeronHull, CommandsAreClampedAndNonFiniteIsZero) {
-  const HeronHull hull{HeronParams{}};
+  HeronParams forward_only;
+  forward_only.allow_reverse = false;
+  const HeronHull hull{forward_only};
   const ThrusterCommand c = hull.clamp_command({150.0, -20.0});
   EXPECT_EQ(c.left_pct, 100.0);
   EXPECT_EQ(c.right_pct, 0.0);
   const ThrusterCommand n = hull.clamp_command({NAN, INFINITY});
   EXPECT_EQ(n.left_pct, 0.0);
   EXPECT_EQ(n.right_pct, 0.0);
-  HeronParams rev;
-  rev.allow_reverse = true;
+  const HeronParams rev;  // the M300 reverses
   EXPECT_EQ(HeronHull(rev).clamp_command({-150.0, -20.0}).left_pct, -100.0);
   EXPECT_EQ(HeronHull(rev).clamp_command({-150.0, -20.0}).right_pct, -20.0);
 }

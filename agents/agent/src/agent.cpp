@@ -196,6 +196,10 @@ void AgentParams::validate() const {
   require_positive("agent.node_report_period_s", node_report_period_s);
   require_positive("agent.status_period_s", status_period_s);
   require_positive("agent.contact_timeout_s", contact_timeout_s);
+  require_positive("agent.contact_silent_s", contact_silent_s);
+  if (contact_silent_s > contact_timeout_s) {
+    fail_config("agent.contact_silent_s", contact_silent_s, "must be <= agent.contact_timeout_s");
+  }
   require_positive("agent.peer_lost_timeout_s", peer_lost_timeout_s);
 }
 
@@ -207,6 +211,10 @@ Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
   params_.validate();
   const bool pd = params_.policy != behaviours::Policy::kBaseline;
   params_.convoy_pd.coupling = params_.policy == behaviours::Policy::kPdPsc;
+  // The guard predicts the pivot the frontseat drives.
+  params_.safety_guard.pivot_done_deg = params_.frontseat.pivot_done_deg;
+  params_.safety_guard.pivot =
+      params_.safety_guard.pivot && params_.frontseat.pivot_reverse_pct > 0.0;
   waypoint_ = helm_.add(std::make_unique<behaviours::BhvWaypoint>("waypoint", params_.waypoint));
   waypoint_->set_run_condition([this] { return role_ == Role::kLeader; });
   convoy_pd_ = helm_.add(
@@ -277,6 +285,26 @@ void Agent::apply_command(const fleet::GroundCommand& g) {
   }
   last_command_id_ = g.command_id;
   status_due_ = true;
+}
+
+void Agent::push_possible_stop(const helm::Contact& last, double now_s) {
+  // A silent hull ran on from its last report for a while (coasting at least, then perhaps
+  // its report period and the thrusters' stale-command timeout) and stopped somewhere along
+  // its heading: an unseen obstacle at both ends of the second half of that stretch and in
+  // its middle.
+  const double run_on_m = std::max(last.speed_mps, 0.0) * params_.lost_run_on_s;
+  const double rad = deg_to_rad(last.heading_deg);
+  for (const double f : {0.5, 0.75, 1.0}) {
+    helm::Contact stop{last.name,
+                       last.x_m + f * run_on_m * std::sin(rad),
+                       last.y_m + f * run_on_m * std::cos(rad),
+                       last.heading_deg,
+                       0.0,
+                       now_s};
+    stop.unseen = true;
+    contact_list_.push_back(std::move(stop));
+    if (run_on_m <= 0.0) break;
+  }
 }
 
 void Agent::start_return() {
@@ -408,7 +436,7 @@ bool Agent::hull_close_ahead(const NavInput& nav) const {
   });
 }
 
-bool Agent::blocked_ahead(const NavInput& nav) const {
+bool Agent::blocked_ahead(const NavInput& nav, double now_s) const {
   // Within the full-stop range and less than cone_deg off the heading; with `course_free`,
   // only while the helm's course also leads towards it.
   const auto close_ahead = [&](const helm::Contact& c, double cone_deg, bool course_free) {
@@ -419,8 +447,12 @@ bool Agent::blocked_ahead(const NavInput& nav) const {
            std::hypot(c.x_m - nav.x_m, c.y_m - nav.y_m) <= params_.convoy_pd.full_stop_range_m;
   };
   if (role_ == Role::kFollower) {
+    // A silent target is left to the safety guard, which steers clear of where it may have
+    // stopped; zero thrust here would take the rudder away too (a follower coasted straight
+    // on and was boxed in behind its dead target).
     const auto it = contacts_.find(convoy_pd_->target());
-    return it != contacts_.end() && close_ahead(it->second, 90.0, false);
+    return it != contacts_.end() && now_s - it->second.stamp_s <= params_.contact_silent_s &&
+           close_ahead(it->second, 90.0, false);
   }
   if (role_ != Role::kReturning) return false;
   return std::any_of(contact_list_.begin(), contact_list_.end(),
@@ -493,27 +525,19 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   avoid_->set_ignored(std::move(neighbours));
 
   contact_list_.clear();
-  // A lost hull ran on from its last report for a while (coasting at least, then perhaps its
-  // report period and the thrusters' stale-command timeout) and stopped somewhere along its
-  // heading: an obstacle at both ends of the second half of that stretch and in its middle.
   for (const auto& [name, wreck] : lost_) {
-    if (wreck.stamp_s < 0.0) continue;
-    const double run_on_m = std::max(wreck.speed_mps, 0.0) * params_.lost_run_on_s;
-    const double rad = deg_to_rad(wreck.heading_deg);
-    for (const double f : {0.5, 0.75, 1.0}) {
-      contact_list_.push_back(helm::Contact{wreck.name, wreck.x_m + f * run_on_m * std::sin(rad),
-                                            wreck.y_m + f * run_on_m * std::cos(rad),
-                                            wreck.heading_deg, 0.0, now_s});
-      if (run_on_m <= 0.0) break;
-    }
+    if (wreck.stamp_s >= 0.0) push_possible_stop(wreck, now_s);
   }
   for (auto it = contacts_.begin(); it != contacts_.end();) {
-    if (now_s - it->second.stamp_s > params_.contact_timeout_s) {
+    const double silent_s = now_s - it->second.stamp_s;
+    if (silent_s > params_.contact_timeout_s) {
       it = contacts_.erase(it);
-    } else {
-      contact_list_.push_back(it->second);
-      ++it;
+      continue;
     }
+    // Silent a while, it may be running on or have stopped: both, until it is lost or heard.
+    if (silent_s > params_.contact_silent_s) push_possible_stop(it->second, now_s);
+    contact_list_.push_back(it->second);
+    ++it;
   }
   helm::HelmContext ctx;
   ctx.time_s = now_s;
@@ -535,7 +559,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
 
   publish_periodic(now_s, nav);
 
-  const bool blocked = blocked_ahead(nav);
+  const bool blocked = blocked_ahead(nav, now_s);
   // A returning vehicle held up that long by a hull holding still between it and its home
   // gives collision avoidance that hull again for a while, to get round it.
   if (!blocked || role_ != Role::kReturning) {
@@ -558,7 +582,15 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
       params_.safety_guard, now_s, nav, snapshot_.decision.course_deg, speed_mps, contact_list_);
   snapshot_.guard_slowed = !stop && guard.slowed;
   snapshot_.guard_turned = !stop && guard.turned;
-  snapshot_.commanded_course_deg = stop ? snapshot_.decision.course_deg : guard.course_deg;
+  // A pivot does not move the hull on, so it also frees a returning vehicle blocked by a hull
+  // holding at its home: turned away from it, it is no longer blocked.
+  const bool held = halted_ || snapshot_.decision.all_stop ||
+                    snapshot_.activity == fleet::Activity::kHome ||
+                    (blocked && role_ != Role::kReturning);
+  snapshot_.guard_pivot = !held && guard.pivot;
+  frontseat_.set_pivot(snapshot_.guard_pivot);
+  snapshot_.commanded_course_deg =
+      stop && !snapshot_.guard_pivot ? snapshot_.decision.course_deg : guard.course_deg;
   snapshot_.commanded_speed_mps = stop ? 0.0 : guard.speed_mps;
   frontseat_.set_nav(nav.heading_deg, nav.speed_mps, nav.stamp_s);
   frontseat_.set_helm(snapshot_.commanded_course_deg, snapshot_.commanded_speed_mps, now_s);

@@ -25,10 +25,15 @@ void SafetyGuardParams::validate(const std::string& p) const {
   require_positive(p + ".min_turn_radius_m", min_turn_radius_m);
   require_non_negative(p + ".turn_radius_per_speed_s", turn_radius_per_speed_s);
   require_in_range(p + ".max_turn_rate_degps", max_turn_rate_degps, 1e-3, 360.0);
+  require_non_negative(p + ".turn_time_constant_s", turn_time_constant_s);
   require_positive(p + ".speed_step_mps", speed_step_mps);
   require_non_negative(p + ".creep_speed_mps", creep_speed_mps);
   require_in_range(p + ".course_step_deg", course_step_deg, 0.1, 90.0);
   require_positive(p + ".contact_timeout_s", contact_timeout_s);
+  require_positive(p + ".pivot_rate_degps", pivot_rate_degps);
+  require_positive(p + ".pivot_time_constant_s", pivot_time_constant_s);
+  require_non_negative(p + ".pivot_max_speed_mps", pivot_max_speed_mps);
+  require_in_range(p + ".pivot_done_deg", pivot_done_deg, 1.0, 90.0);
 }
 
 namespace {
@@ -40,7 +45,11 @@ constexpr double kNoCloserSlackM = 0.01;
 // A contact now (dead-reckoned to the guard's time) and its velocity.
 struct Moving {
   double x_m, y_m, vx_mps, vy_mps, range_m;
+  bool unseen;
 };
+
+// The turn-away check samples half a circle this finely.
+constexpr int kTurnSamples = 12;
 
 bool finite_contact(const helm::Contact& c) {
   return std::isfinite(c.x_m) && std::isfinite(c.y_m) && std::isfinite(c.heading_deg) &&
@@ -54,22 +63,60 @@ class Predictor {
         nav_(nav),
         near_(std::move(near)),
         min_d_(near_.size()),
+        floor_(near_.size()),
         steps_(std::max(1, static_cast<int>(std::ceil(p.horizon_s / p.step_s)))),
-        decay_(std::exp(-p.step_s / p.speed_time_constant_s)) {}
+        decay_(std::exp(-p.step_s / p.speed_time_constant_s)),
+        yaw_decay_(std::exp(-p.step_s / p.turn_time_constant_s)),
+        pivot_decay_(std::exp(-p.step_s / p.pivot_time_constant_s)),
+        creep_radius_m_(p.min_turn_radius_m + p.turn_radius_per_speed_s * p.creep_speed_mps) {
+    for (const Moving& c : near_) any_unseen_ = any_unseen_ || c.unseen;
+  }
 
   /// Closest predicted approach to any contact for (course, speed); `clear` as in the header.
-  double closest(double course_deg, double speed_mps, bool& clear) {
+  /// With `pivot`, the hull first turns on the spot to within pivot_done_deg of the course.
+  double closest(double course_deg, double speed_mps, bool& clear, bool pivot = false) {
     std::fill(min_d_.begin(), min_d_.end(), kInf);
-    const double end_t = steps_ * p_.step_s;
     double x = nav_.x_m, y = nav_.y_m, heading = nav_.heading_deg;
     double u = std::max(nav_.speed_mps, 0.0);
-    for (int i = 1; i <= steps_; ++i) {
+    double rate =
+        std::isfinite(nav_.yaw_rate_degps)
+            ? std::clamp(nav_.yaw_rate_degps, -p_.max_turn_rate_degps, p_.max_turn_rate_degps)
+            : 0.0;
+    int i = 1;
+    if (pivot) {
+      const double side = wrap_deg_180(course_deg - heading) > 0.0 ? 1.0 : -1.0;
+      double pivot_rate = 0.0;
+      for (; i <= steps_ && std::abs(wrap_deg_180(course_deg - heading)) > p_.pivot_done_deg; ++i) {
+        pivot_rate =
+            side * p_.pivot_rate_degps + (pivot_rate - side * p_.pivot_rate_degps) * pivot_decay_;
+        heading += pivot_rate * p_.step_s;
+      }
+      u = 0.0;
+      rate = 0.0;
+      for (std::size_t k = 0; k < near_.size(); ++k) {  // where it stays meanwhile
+        const Moving& c = near_[k];
+        const double t = (i - 1) * p_.step_s;
+        for (double tt = 0.0; tt <= t; tt += p_.step_s) {
+          const double dx = c.x_m + c.vx_mps * tt - x;
+          const double dy = c.y_m + c.vy_mps * tt - y;
+          min_d_[k] = std::min(min_d_[k], dx * dx + dy * dy);
+        }
+      }
+    }
+    for (; i <= steps_; ++i) {
+      // Slowing down, the thrust (and with it the rudder) is the one for the lower speed: a
+      // hull coasting down from 1.4 m/s to a creep turns hardly more than the creep would.
+      const double v = std::min(u, speed_mps);
       const double max_turn_deg =
-          std::min(rad_to_deg(u / (p_.min_turn_radius_m + p_.turn_radius_per_speed_s * u)),
+          std::min(rad_to_deg(v / (p_.min_turn_radius_m + p_.turn_radius_per_speed_s * v)),
                    p_.max_turn_rate_degps) *
           p_.step_s;
-      const double turn =
-          std::clamp(wrap_deg_180(course_deg - heading), -max_turn_deg, max_turn_deg);
+      // The turn rate builds up towards the one wanted (and dies away from the present one).
+      const double error_deg = wrap_deg_180(course_deg - heading);
+      const double wanted_rate = std::clamp(error_deg, -max_turn_deg, max_turn_deg) / p_.step_s;
+      rate = wanted_rate + (rate - wanted_rate) * yaw_decay_;
+      double turn = rate * p_.step_s;
+      if (error_deg * turn > 0.0 && std::abs(turn) > std::abs(error_deg)) turn = error_deg;
       const double mid_rad = deg_to_rad(heading + turn / 2.0);
       const double u_next = speed_mps + (u - speed_mps) * decay_;
       const double ds = 0.5 * (u + u_next) * p_.step_s;
@@ -88,32 +135,69 @@ class Predictor {
     for (double& d : min_d_) d = std::sqrt(d);
     clear = true;
     double closest = kInf;
+    const double end_t = steps_ * p_.step_s;
     for (std::size_t k = 0; k < near_.size(); ++k) {
       const Moving& c = near_[k];
       closest = std::min(closest, min_d_[k]);
-      if (min_d_[k] >= std::min(p_.clear_distance_m, c.range_m - kNoCloserSlackM)) continue;
-      const double end_d = std::hypot(c.x_m + c.vx_mps * end_t - x, c.y_m + c.vy_mps * end_t - y);
+      floor_[k] = std::min(p_.clear_distance_m, c.range_m - kNoCloserSlackM);
+      if (min_d_[k] >= floor_[k]) continue;
       // The escape's floor rises from escape_distance_m inside the clear distance to the clear
       // distance itself at escape_range_m, so that a step in range never flips the verdict.
       const double band_m = p_.escape_range_m - p_.clear_distance_m;
       const double rise =
           band_m > 0.0 ? std::clamp((c.range_m - p_.clear_distance_m) / band_m, 0.0, 1.0) : 0.0;
-      const double floor_m =
-          p_.escape_distance_m + rise * (p_.clear_distance_m - p_.escape_distance_m);
-      const bool escapes =
-          c.range_m < p_.escape_range_m && min_d_[k] >= floor_m && end_d > c.range_m;
+      floor_[k] = p_.escape_distance_m + rise * (p_.clear_distance_m - p_.escape_distance_m);
+      bool escapes = c.range_m < p_.escape_range_m && min_d_[k] >= floor_[k];
+      if (escapes && !c.unseen) {  // unseen ones: the turn-away check below instead
+        const double end_d = std::hypot(c.x_m + c.vx_mps * end_t - x, c.y_m + c.vy_mps * end_t - y);
+        escapes = end_d > c.range_m;
+      }
       if (!escapes) clear = false;
     }
+    if (clear && any_unseen_ && !turns_away(x, y, heading)) clear = false;
     return closest;
   }
 
  private:
+  /// From (x, y, heading) a tightest creep turn one way or the other goes half round keeping
+  /// every unseen contact at least its floor_ off (unseen contacts do not move).
+  bool turns_away(double x, double y, double heading_deg) const {
+    const double r = creep_radius_m_;
+    for (const int side : {1, -1}) {
+      // Centre of the turn: r to starboard (side 1) or to port, off the bow.
+      const double to_centre = deg_to_rad(heading_deg + side * 90.0);
+      const double cx = x + r * std::sin(to_centre);
+      const double cy = y + r * std::cos(to_centre);
+      bool ok = true;
+      for (int i = 1; i <= kTurnSamples && ok; ++i) {
+        // Around the centre from the start point, the way the bow swings.
+        const double a = to_centre + kPi + side * kPi * i / kTurnSamples;
+        const double px = cx + r * std::sin(a);
+        const double py = cy + r * std::cos(a);
+        for (std::size_t k = 0; k < near_.size(); ++k) {
+          const Moving& c = near_[k];
+          if (c.unseen && std::hypot(c.x_m - px, c.y_m - py) < floor_[k]) {
+            ok = false;
+            break;
+          }
+        }
+      }
+      if (ok) return true;
+    }
+    return false;
+  }
+
   const SafetyGuardParams& p_;
   const helm::OwnNav& nav_;
   std::vector<Moving> near_;
   std::vector<double> min_d_;
+  std::vector<double> floor_;  ///< the separation each contact's rule asked for, last candidate
   int steps_;
   double decay_;
+  double yaw_decay_;
+  double pivot_decay_;
+  double creep_radius_m_;
+  bool any_unseen_ = false;
 };
 
 }  // namespace
@@ -129,21 +213,25 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
   }
   const double wanted = std::max(speed_mps, 0.0);
   const double top_speed = std::max(std::max(nav.speed_mps, 0.0), wanted);
+  const double creep_radius_m =
+      params.min_turn_radius_m + params.turn_radius_per_speed_s * params.creep_speed_mps;
   std::vector<Moving> near;
   for (const helm::Contact& c : contacts) {
     if (!finite_contact(c)) continue;
     const double age_s = now_s - c.stamp_s;
     if (!(age_s <= params.contact_timeout_s)) continue;
     const double rad = deg_to_rad(c.heading_deg);
-    const double vx = c.speed_mps * std::sin(rad);
-    const double vy = c.speed_mps * std::cos(rad);
+    const double speed = c.unseen ? 0.0 : c.speed_mps;
+    const double vx = speed * std::sin(rad);
+    const double vy = speed * std::cos(rad);
     const double dt = std::max(age_s, 0.0);
     const double x = c.x_m + vx * dt;
     const double y = c.y_m + vy * dt;
     const double range = std::hypot(x - nav.x_m, y - nav.y_m);
-    // Out of reach within the horizon whatever either does.
-    if (range > params.clear_distance_m + (top_speed + c.speed_mps) * params.horizon_s) continue;
-    near.push_back({x, y, vx, vy, range});
+    // Out of reach within the horizon whatever either does (and of a turn after it).
+    const double reach_m = params.clear_distance_m + (c.unseen ? 2.0 * creep_radius_m : 0.0);
+    if (range > reach_m + (top_speed + speed) * params.horizon_s) continue;
+    near.push_back({x, y, vx, vy, range, c.unseen});
   }
   if (near.empty()) return out;
   Predictor predictor(params, nav, std::move(near));
@@ -177,13 +265,15 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
   }
 
   // Only a creep or a stop is clear there: the nearest course that is clear at a useful speed
-  // (the helm's, halved down to twice the creep, then by speed steps down to the creep).
+  // (the helm's, halved down to twice the creep, then by speed steps down to the creep; the
+  // creep itself when the helm wants less, as a stop that is not clear leaves the hull, which
+  // turns only under way, to coast on into a box).
   double best_course = course_deg;
   const int half_turns = static_cast<int>(std::floor(180.0 / params.course_step_deg));
   for (int j = 1; j <= half_turns; ++j) {
     for (const int side : {1, -1}) {
       const double c = wrap_deg_360(course_deg + side * j * params.course_step_deg);
-      for (double v = wanted; v >= params.creep_speed_mps;
+      for (double v = std::max(wanted, params.creep_speed_mps); v >= params.creep_speed_mps;
            v = v > 2.0 * params.creep_speed_mps ? v / 2.0 : v - params.speed_step_mps) {
         const double separation = predictor.closest(c, v, clear);
         if (clear) return {c, v, v < speed_mps, true, separation};
@@ -197,6 +287,22 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
   }
   if (clear_speed >= 0.0) {
     return {course_deg, clear_speed, clear_speed < speed_mps, false, clear_separation};
+  }
+  // Boxed in at a standstill: turn on the spot to the nearest course that is clear at a creep.
+  if (params.pivot && std::max(nav.speed_mps, 0.0) <= params.pivot_max_speed_mps) {
+    for (int j = 0; j <= half_turns; ++j) {
+      for (const int side : {1, -1}) {
+        if (j == 0 && side < 0) continue;
+        const double c = wrap_deg_360(course_deg + side * j * params.course_step_deg);
+        const double separation = predictor.closest(c, params.creep_speed_mps, clear, true);
+        if (clear) {
+          GuardResult g{c, params.creep_speed_mps, params.creep_speed_mps < speed_mps, j != 0,
+                        separation};
+          g.pivot = true;
+          return g;
+        }
+      }
+    }
   }
   return {best_course, best_speed, best_speed < speed_mps, best_course != course_deg,
           best_separation};

@@ -16,6 +16,9 @@ void FrontseatParams::validate() const {
   require_positive("frontseat.full_mix_rudder_deg", full_mix_rudder_deg);
   require_in_range("frontseat.max_thrust_pct", max_thrust_pct, 0.0, 100.0);
   require_non_negative("frontseat.min_speed_mps", min_speed_mps);
+  require_in_range("frontseat.pivot_forward_pct", pivot_forward_pct, 0.0, 100.0);
+  require_in_range("frontseat.pivot_reverse_pct", pivot_reverse_pct, 0.0, 100.0);
+  require_in_range("frontseat.pivot_done_deg", pivot_done_deg, 1.0, 90.0);
   require_positive("frontseat.stale_timeout_s", stale_timeout_s);
   require_positive("frontseat.control_period_s", control_period_s);
   if (control_period_s >= stale_timeout_s) {
@@ -64,6 +67,17 @@ FrontseatOutput Frontseat::update(double now_s) {
   if (!have_nav_) return stop(FrontseatStatus::kNoNav);
   if (now_s - helm_stamp_s_ > params_.stale_timeout_s) return stop(FrontseatStatus::kStaleHelm);
   if (now_s - nav_stamp_s_ > params_.stale_timeout_s) return stop(FrontseatStatus::kStaleNav);
+  const double heading_error_deg = wrap_deg_180(desired_heading_deg_ - heading_deg_);
+  if (pivot_ && params_.pivot_reverse_pct > 0.0 &&
+      std::abs(heading_error_deg) > params_.pivot_done_deg) {
+    FrontseatOutput out = stop(FrontseatStatus::kActive);  // the loops start afresh after it
+    out.mix = heading_error_deg > 0.0 ? 1.0 : -1.0;
+    // The port (left) thruster ahead turns the bow to starboard.
+    out.thrusters = heading_error_deg > 0.0
+                        ? ThrusterPair{params_.pivot_forward_pct, -params_.pivot_reverse_pct}
+                        : ThrusterPair{-params_.pivot_reverse_pct, params_.pivot_forward_pct};
+    return out;
+  }
   if (desired_speed_mps_ < params_.min_speed_mps) return stop(FrontseatStatus::kZeroSpeed);
 
   double thrust = 0.0;
@@ -78,7 +92,7 @@ FrontseatOutput Frontseat::update(double now_s) {
   out.status = FrontseatStatus::kActive;
   out.thrust_pct = thrust_pct_;
   if (thrust_pct_ > 0.0) {
-    const double error = wrap_deg_180(desired_heading_deg_ - heading_deg_);
+    const double error = heading_error_deg;
     const double pid = params_.heading_derivative_on_measurement
                            ? heading_pid_.run(error, now_s, -heading_unwrapped_deg_)
                            : heading_pid_.run(error, now_s);

@@ -98,6 +98,7 @@ void record_decisions(double t_s, const std::vector<std::unique_ptr<agent::Agent
     d.commanded_speed_mps = sn.commanded_speed_mps;
     d.guard_slowed = sn.guard_slowed;
     d.guard_turned = sn.guard_turned;
+    d.guard_pivot = sn.guard_pivot;
     d.objectives = sn.decision.objectives;
     if (sn.decision.all_stop) d.all_stop_reason = sn.decision.all_stop_reason;
     out.push_back(std::move(d));

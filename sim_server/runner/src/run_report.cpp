@@ -119,6 +119,7 @@ std::string csv_field(const std::string& text) {
 
 // The safety guard's say: "-" none, "slowed", "turned" (the course, perhaps the speed too).
 const char* guard_column(const DecisionSample& d) {
+  if (d.guard_pivot) return "pivot";
   if (d.guard_turned) return "turned";
   return d.guard_slowed ? "slowed" : "-";
 }

@@ -68,13 +68,19 @@ struct AgentParams {
   double node_report_period_s = 0.5;
   double status_period_s = 1.0;
   double contact_timeout_s = 10.0;  ///< contacts silent this long are forgotten
+  /// A contact silent this long (two report periods) may have stopped: until heard again or
+  /// declared lost it is also an unseen obstacle where it may have stopped (see
+  /// lost_run_on_s), besides the hull dead-reckoned on. Later, a follower 7 m behind a target
+  /// that died has no room left to stop short of it with room to turn.
+  double contact_silent_s = 1.0;
   /// A convoy member silent this long (sim s) is declared lost, as when the network reports
   /// its participant gone: it leaves the chain and its follower closes up on the one ahead.
   /// It stays an obstacle where it was last seen.
   double peer_lost_timeout_s = 8.0;
   /// A lost vehicle may have run on at its last speed this long before it stopped (report
   /// period 0.5 s + stale-command timeout 1 s + coasting 1.3 s), and at least half as long
-  /// (coasting): it is an obstacle along that stretch of its heading.
+  /// (coasting): it is an unseen obstacle along that stretch of its heading, as is a contact
+  /// silent for contact_silent_s.
   double lost_run_on_s = 3.0;
   void validate() const;  ///< throws convoy::ConfigError
 };
@@ -112,6 +118,7 @@ struct AgentSnapshot {
   double commanded_speed_mps = 0.0;
   bool guard_slowed = false;  ///< the safety guard slowed the helm's speed this tick
   bool guard_turned = false;  ///< ... or turned to another course
+  bool guard_pivot = false;   ///< ... turning on the spot to it first (boxed in)
 };
 
 class Agent {
@@ -136,12 +143,14 @@ class Agent {
   /// Takes `name` out of the chain and re-targets (or takes the lead) as the chain now says.
   void drop_from_chain(const std::string& name);
   void lose_peer(const std::string& name);
+  /// Adds to contact_list_ the unseen obstacles where `last` (its last report) may have stopped.
+  void push_possible_stop(const helm::Contact& last, double now_s);
   fleet::Activity activity(const NavInput& nav);
   /// Zero thrust whatever the helm says when a hull is ahead inside the full-stop range: a
   /// follower's target (avoiding someone else must never push it into a target that stopped),
   /// or, on the way home, any contact the helm's course leads towards (others hold at homes
   /// close by; a course away from it is left free, so that nobody is stuck there).
-  bool blocked_ahead(const NavInput& nav) const;
+  bool blocked_ahead(const NavInput& nav, double now_s) const;
   /// Some contact inside the full-stop range less than 60 deg off the heading.
   bool hull_close_ahead(const NavInput& nav) const;
   void check_silent_peers(double now_s);

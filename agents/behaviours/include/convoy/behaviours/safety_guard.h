@@ -8,7 +8,7 @@
 //
 // Prediction: own heading turns the short way to the candidate course at a rate set by the
 // speed and own speed moves to the candidate speed with a first-order lag; contacts run
-// straight, dead-reckoned from their reports (never backwards).
+// straight, dead-reckoned from their reports (never backwards); unseen ones stay put.
 
 #include <string>
 #include <vector>
@@ -26,6 +26,12 @@ struct SafetyGuardParams {
   /// first. Between clear_distance_m and escape_range_m that floor rises linearly to
   /// clear_distance_m (with the escape only inside clear_distance_m, a hull held at 2.07 m,
   /// just outside, could move nowhere and stayed boxed in for good).
+  ///
+  /// An unseen contact (helm::Contact::unseen: where a silent hull may have stopped) will not
+  /// move out of the way, and a hull stopped 2 m short of it with the bow on it, turning only
+  /// under way, would be boxed in for good. So for it, instead of ending farther off, a
+  /// candidate must end where a tightest turn at creep_speed_mps, one way or the other, takes
+  /// it half round keeping every unseen contact as far off as the rule it passed asks.
   double clear_distance_m = 2.0;
   double escape_distance_m = 1.3;
   double escape_range_m = 3.0;
@@ -38,9 +44,14 @@ struct SafetyGuardParams {
   /// turn_radius_per_speed_s * u (the hull at full mix: 4.2 m across at 0.17 m/s, 12 m at
   /// 1.1 m/s, hull_report), at most max_turn_rate_degps. A hull that has all but stopped
   /// hardly turns: that is what lets one creep into a hull it means to turn away from.
-  double min_turn_radius_m = 1.6;
+  double min_turn_radius_m = 2.1;
   double turn_radius_per_speed_s = 4.0;
   double max_turn_rate_degps = 12.0;
+  /// The turn rate moves from the present yaw rate to the one wanted with this time constant
+  /// (heading loop and yaw inertia: a full turn ordered at 0.9 m/s averages 4 deg/s over its
+  /// first 0.6 s and 9 deg/s after). Slowing down, the rate is the one for the lower speed:
+  /// the thrust, and with it the rudder, is the one for that speed.
+  double turn_time_constant_s = 0.5;
   double speed_step_mps = 0.1;  ///< candidate speeds on the helm's course: down by this
   /// Slowed to this or less on the helm's course (and the helm wants more), the guard looks
   /// for another course, at this speed or more: waiting there could last for ever, as the
@@ -48,16 +59,29 @@ struct SafetyGuardParams {
   double creep_speed_mps = 0.2;
   double course_step_deg = 5.0;    ///< other courses are tried this far apart, nearest first
   double contact_timeout_s = 5.0;  ///< contacts with older reports are not predicted
+  /// Last resort, boxed in at a standstill (at most pivot_max_speed_mps) with nothing clear:
+  /// a pivot on the spot (frontseat set_pivot) to the nearest course clear at a creep. In the
+  /// prediction the heading moves towards the course at pivot_rate_degps with this time
+  /// constant (the Heron at 25 / 40 % thrust: 16 deg in 2 s, 34 in 3 s, 82 in 5 s), to within
+  /// pivot_done_deg (the agent sets it from frontseat.pivot_done_deg), and the hull stays put.
+  bool pivot = true;
+  double pivot_rate_degps = 30.0;
+  double pivot_time_constant_s = 2.5;
+  double pivot_max_speed_mps = 0.15;
+  double pivot_done_deg = 10.0;
   void validate(const std::string& prefix = "safety_guard") const;  ///< ConfigError
 };
 
 struct GuardResult {
   double course_deg = 0.0;
-  double speed_mps = 0.0;  ///< never above the helm's
-  bool slowed = false;     ///< speed below the helm's
-  bool turned = false;     ///< course other than the helm's
+  /// Never above the helm's, but for a creep when the helm's speed is not clear and a turn at
+  /// creep_speed_mps is.
+  double speed_mps = 0.0;
+  bool slowed = false;  ///< speed below the helm's
+  bool turned = false;  ///< course other than the helm's
   /// Closest predicted approach for the result; +inf with no contact in reach.
   double predicted_min_separation_m = 0.0;
+  bool pivot = false;  ///< turn on the spot to course_deg first
 };
 
 /// Pure: the same inputs give the same result. A contact with a non-finite field, a negative

@@ -46,6 +46,15 @@ struct FrontseatParams {
   bool heading_derivative_on_measurement = false;
   double max_thrust_pct = 100.0;
   double min_speed_mps = 0.001;  ///< desired speeds below this mean all stop
+  /// Pivot (set_pivot): the Heron turns on the spot with one thruster ahead at
+  /// pivot_forward_pct and the other astern at pivot_reverse_pct (these two balance the
+  /// M300's forward and reverse force curves: 25 / 40 % turn it 90 deg in 5 s, moving it
+  /// 1 cm), until the heading is within pivot_done_deg of the helm's. The paper's mixer
+  /// never reverses; this is only for a hull boxed in at a standstill (the safety guard's
+  /// last resort). pivot_reverse_pct = 0: no pivot.
+  double pivot_forward_pct = 25.0;
+  double pivot_reverse_pct = 40.0;
+  double pivot_done_deg = 10.0;
   double stale_timeout_s = 2.0;
   double control_period_s = 0.1;  ///< the rate update() is meant to be called at
 
@@ -70,6 +79,9 @@ class Frontseat {
 
   void set_helm(double desired_heading_deg, double desired_speed_mps, double stamp_s);
   void set_nav(double heading_deg, double speed_mps, double stamp_s);
+  /// While on, update() turns the hull on the spot towards the helm's heading (whatever the
+  /// helm's speed) until within pivot_done_deg, then drives as usual.
+  void set_pivot(bool on) { pivot_ = on; }
 
   /// One control step at now_s.
   FrontseatOutput update(double now_s);
@@ -92,6 +104,7 @@ class Frontseat {
   double nav_stamp_s_ = 0.0;
   double heading_unwrapped_deg_ = 0.0;  ///< the measured heading, continuous across 0/360
   double thrust_pct_ = 0.0;
+  bool pivot_ = false;
 };
 
 const char* to_string(FrontseatStatus status);

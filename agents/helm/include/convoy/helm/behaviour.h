@@ -32,6 +32,9 @@ struct Contact {
   double heading_deg = 0.0;
   double speed_mps = 0.0;
   double stamp_s = 0.0;
+  /// Not a report but where a hull gone silent may have stopped: it will not move out of
+  /// anyone's way (the safety guard keeps room to turn away from it).
+  bool unseen = false;
 };
 
 /// Everything a behaviour may read on one tick.

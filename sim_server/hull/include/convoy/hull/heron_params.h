@@ -42,7 +42,9 @@ struct HeronParams {
   double thrust_force_limit_n = 35.0;   ///< per thruster [desc]
   double thruster_lag_s = 0.05;         ///< first-order actuator time constant [desc]
   double thruster_offset_y_m = 0.3777;  ///< moment arm p: thrusters at y = +-0.3777 m [desc]
-  bool allow_reverse = false;           ///< im300's default mixer never reverses [paper]
+  /// The M300 takes -100..100 [paper]; im300's default mixer never sends a negative input,
+  /// only a frontseat pivot does.
+  bool allow_reverse = true;
 
   // Wind loading (only used when the environment has wind). Areas from [desc]'s 1.35 x 1.0 m
   // footprint with about 0.3 m of hull and payload above the water; coefficients are typical

@@ -79,6 +79,7 @@ struct DecisionSample {
   double commanded_speed_mps = 0.0;
   bool guard_slowed = false;    ///< the safety guard slowed the helm's speed
   bool guard_turned = false;    ///< ... or turned to another course
+  bool guard_pivot = false;     ///< ... turning on the spot to it first
   int objectives = 0;           ///< behaviours that spoke
   std::string all_stop_reason;  ///< empty unless the helm stopped the vehicle
 };
