@@ -160,11 +160,16 @@ TEST(SafetyGuard, SkipsUnusableContactsAndOwnNav) {
 }
 
 TEST(SafetyGuard, NothingClearGivesTheLargestSeparationFound) {
-  // Boxed in by four hulls 1.5 m away, still: no move keeps them all off, and standing still
-  // keeps them where they are.
-  const SafetyGuardParams p;
+  // Boxed in by four hulls 1.5 m away, still: no move under way keeps them all off, and
+  // standing still keeps them where they are (without the pivot, which turns on the spot
+  // looking for a way out and keeps them there too).
+  SafetyGuardParams p;
   const std::vector<Contact> box = {contact(0.0, 1.5), contact(1.5, 0.0), contact(0.0, -1.5),
                                     contact(-1.5, 0.0)};
+  const GuardResult spin = guard_motion(p, 0.0, own(0.0, 0.0), 0.0, 1.0, box);
+  EXPECT_TRUE(spin.pivot);
+  EXPECT_NEAR(spin.predicted_min_separation_m, 1.5, 0.02);
+  p.pivot = false;
   const GuardResult g = guard_motion(p, 0.0, own(0.0, 0.0), 0.0, 1.0, box);
   EXPECT_DOUBLE_EQ(g.course_deg, 0.0);
   EXPECT_DOUBLE_EQ(g.speed_mps, 0.0);

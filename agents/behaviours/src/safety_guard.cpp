@@ -285,11 +285,10 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
       }
     }
   }
-  if (clear_speed >= 0.0) {
-    return {course_deg, clear_speed, clear_speed < speed_mps, false, clear_separation};
-  }
-  // Boxed in at a standstill: turn on the spot to the nearest course that is clear at a creep.
-  if (params.pivot && std::max(nav.speed_mps, 0.0) <= params.pivot_max_speed_mps) {
+  // Boxed in at a standstill (only a stop is clear, if that): turn on the spot to the nearest
+  // course that is clear at a creep.
+  if (params.pivot && clear_speed <= 0.0 &&
+      std::max(nav.speed_mps, 0.0) <= params.pivot_max_speed_mps) {
     for (int j = 0; j <= half_turns; ++j) {
       for (const int side : {1, -1}) {
         if (j == 0 && side < 0) continue;
@@ -303,6 +302,9 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
         }
       }
     }
+  }
+  if (clear_speed >= 0.0) {
+    return {course_deg, clear_speed, clear_speed < speed_mps, false, clear_separation};
   }
   return {best_course, best_speed, best_speed < speed_mps, best_course != course_deg,
           best_separation};

@@ -59,8 +59,10 @@ struct SafetyGuardParams {
   double creep_speed_mps = 0.2;
   double course_step_deg = 5.0;    ///< other courses are tried this far apart, nearest first
   double contact_timeout_s = 5.0;  ///< contacts with older reports are not predicted
-  /// Last resort, boxed in at a standstill (at most pivot_max_speed_mps) with nothing clear:
-  /// a pivot on the spot (frontseat set_pivot) to the nearest course clear at a creep. In the
+  /// Last resort, boxed in at a standstill (at most pivot_max_speed_mps) with nothing but a
+  /// stop clear while the helm wants to move: a pivot on the spot (frontseat set_pivot) to the
+  /// nearest course clear at a creep (waiting for a hull holding at its home would last for
+  /// ever; a returning vehicle was held 6.9 m from its own home that way). In the
   /// prediction the heading moves towards the course at pivot_rate_degps with this time
   /// constant (the Heron at 25 / 40 % thrust: 16 deg in 2 s, 34 in 3 s, 82 in 5 s), to within
   /// pivot_done_deg (the agent sets it from frontseat.pivot_done_deg), and the hull stays put.
