@@ -15,8 +15,13 @@ convoy_warnings(convoy_helm)
 
 # Helm behaviours: waypoint, ConvoyPD (leader and follower), ConvoyBaseline, collision
 # avoidance, operating region.
+# Parameter structs of the behaviours (plain, validated): what a mission sets.
+add_library(convoy_behaviour_params behaviours/src/params.cpp)
+target_include_directories(convoy_behaviour_params PUBLIC behaviours/include)
+target_link_libraries(convoy_behaviour_params PUBLIC convoy_common)
+convoy_warnings(convoy_behaviour_params)
+
 add_library(convoy_behaviours
-  behaviours/src/params.cpp
   behaviours/src/waypoint.cpp
   behaviours/src/convoy_pd_law.cpp
   behaviours/src/point_queue.cpp
@@ -26,30 +31,43 @@ add_library(convoy_behaviours
   behaviours/src/op_region.cpp
   behaviours/src/safety_guard.cpp)
 target_include_directories(convoy_behaviours PUBLIC behaviours/include)
-target_link_libraries(convoy_behaviours PUBLIC convoy_helm convoy_fleet convoy_common)
+target_link_libraries(convoy_behaviours PUBLIC convoy_behaviour_params convoy_helm convoy_fleet
+                                                convoy_common)
 convoy_warnings(convoy_behaviours)
 
 # Fleet messages, ports and the in-memory fleet bus with its comms model.
-add_library(convoy_fleet fleet/src/comms_params.cpp fleet/src/messages.cpp fleet/src/memory_bus.cpp)
+add_library(convoy_fleet fleet/src/comms_params.cpp fleet/src/messages.cpp fleet/src/memory_bus.cpp
+  fleet/src/sanitize.cpp)
 target_include_directories(convoy_fleet PUBLIC fleet/include)
 target_link_libraries(convoy_fleet PUBLIC convoy_common)
 convoy_warnings(convoy_fleet)
 
 # Convoy formation by recursive auctions with the Dubins-turn bid.
-add_library(convoy_auction auction/src/auction_params.cpp auction/src/dubins_bid.cpp
-  auction/src/auction_engine.cpp)
+add_library(convoy_auction_params auction/src/auction_params.cpp)
+target_include_directories(convoy_auction_params PUBLIC auction/include)
+target_link_libraries(convoy_auction_params PUBLIC convoy_common)
+convoy_warnings(convoy_auction_params)
+
+add_library(convoy_auction auction/src/dubins_bid.cpp auction/src/auction_engine.cpp)
 target_include_directories(convoy_auction PUBLIC auction/include)
-target_link_libraries(convoy_auction PUBLIC convoy_fleet convoy_common)
+target_link_libraries(convoy_auction PUBLIC convoy_auction_params convoy_fleet convoy_common)
 convoy_warnings(convoy_auction)
 
 add_subdirectory(metrics)
 add_subdirectory(mission)
 
+# The parameters of one vehicle's autonomy (plain, validated): what a mission gives a vehicle.
+add_library(convoy_agent_params agent/src/agent_params.cpp)
+target_include_directories(convoy_agent_params PUBLIC agent/include)
+target_link_libraries(convoy_agent_params PUBLIC convoy_behaviour_params convoy_auction_params
+                                                 convoy_frontseat convoy_fleet convoy_common)
+convoy_warnings(convoy_agent_params)
+
 # One vehicle's autonomy behind ports: helm + behaviours + auctions + frontseat.
 add_library(convoy_agent agent/src/agent.cpp)
 target_include_directories(convoy_agent PUBLIC agent/include)
-target_link_libraries(convoy_agent PUBLIC convoy_behaviours convoy_auction convoy_fleet
-                                          convoy_frontseat convoy_helm convoy_common)
+target_link_libraries(convoy_agent PUBLIC convoy_agent_params convoy_behaviours convoy_auction
+                                          convoy_fleet convoy_frontseat convoy_helm convoy_common)
 convoy_warnings(convoy_agent)
 
 add_executable(helm_tick_bench bench/helm_tick_bench.cpp)
@@ -61,14 +79,14 @@ convoy_warnings(helm_tick_bench)
 add_library(convoy_dds dds/src/dds_options.cpp dds/src/qos_library.cpp dds/src/participant.cpp
   dds/src/discovery_tracker.cpp dds/src/wire.cpp dds/src/dds_fleet_port.cpp dds/src/vehicle_bus.cpp)
 target_include_directories(convoy_dds PUBLIC dds/include)
-target_link_libraries(convoy_dds PUBLIC convoy_idl convoy_agent convoy_fleet convoy_common fastrtps
-                                 fastcdr PRIVATE CLI11::CLI11)
+target_link_libraries(convoy_dds PUBLIC convoy_idl convoy_fleet convoy_frontseat convoy_common fastrtps fastcdr
+                                 PRIVATE CLI11::CLI11)
 
 convoy_warnings(convoy_dds)
 
 add_executable(convoy_agent_main tools/convoy_agent.cpp)
 set_target_properties(convoy_agent_main PROPERTIES OUTPUT_NAME convoy_agent)
-target_link_libraries(convoy_agent_main PRIVATE convoy_dds convoy_mission
+target_link_libraries(convoy_agent_main PRIVATE convoy_agent convoy_dds convoy_mission
                                                 CLI11::CLI11)
 convoy_warnings(convoy_agent_main)
 

@@ -3,7 +3,8 @@
 add_library(convoy_gs_core src/fleet_log.cpp src/log_report.cpp src/status_board.cpp
                            src/command_tracker.cpp)
 target_include_directories(convoy_gs_core PUBLIC include)
-target_link_libraries(convoy_gs_core PUBLIC convoy_proto convoy_runner convoy_fleet convoy_common
+target_link_libraries(convoy_gs_core PUBLIC convoy_proto convoy_metrics convoy_behaviour_params
+                                            convoy_fleet convoy_common
                                      PRIVATE fmt::fmt)
 convoy_warnings(convoy_gs_core)
 

@@ -24,24 +24,17 @@ target_link_libraries(convoy_maneuvers PUBLIC convoy_hull convoy_frontseat)
 convoy_warnings(convoy_maneuvers)
 
 # The deterministic single-process convoy run (agents + hulls + in-memory bus on a virtual clock).
-add_library(convoy_runner runner/src/convoy_run.cpp)
+add_library(convoy_runner runner/src/convoy_run.cpp runner/src/decisions_csv.cpp)
 target_include_directories(convoy_runner PUBLIC runner/include)
 target_link_libraries(convoy_runner PUBLIC convoy_agent convoy_mission convoy_metrics convoy_hull
-                                           convoy_fleet)
+                                           convoy_fleet PRIVATE fmt::fmt)
 convoy_warnings(convoy_runner)
 
-# Table I, JSON, CSV and plots of a run: shared by convoy_bench and the ground station's report.
-add_library(convoy_run_report runner/src/run_report.cpp)
-target_link_libraries(convoy_run_report PUBLIC convoy_runner nlohmann_json::nlohmann_json
-                                        PRIVATE fmt::fmt)
-target_compile_definitions(convoy_run_report PRIVATE CONVOY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-convoy_warnings(convoy_run_report)
-
 add_executable(convoy_bench tools/convoy_bench.cpp)
-target_link_libraries(convoy_bench PRIVATE convoy_run_report convoy_mission CLI11::CLI11
+target_link_libraries(convoy_bench PRIVATE convoy_runner convoy_run_report convoy_mission CLI11::CLI11
                                            nlohmann_json::nlohmann_json)
 convoy_warnings(convoy_bench)
 
 add_executable(sim_server tools/sim_server.cpp)
-target_link_libraries(sim_server PRIVATE convoy_dds convoy_runner convoy_hull convoy_mission CLI11::CLI11)
+target_link_libraries(sim_server PRIVATE convoy_dds convoy_hull convoy_mission CLI11::CLI11)
 convoy_warnings(sim_server)

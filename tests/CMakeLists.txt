@@ -43,13 +43,15 @@ endif()
 
 add_subdirectory(metrics)
 add_subdirectory(mission)
-add_subdirectory(guardrails)
-add_subdirectory(convoy)
+add_subdirectory(behaviours)
+add_subdirectory(fleet)
+add_subdirectory(helm)
 add_subdirectory(runner)
 add_subdirectory(auction)
 add_subdirectory(agent)
 add_subdirectory(dds)
 add_subdirectory(gs)
+add_subdirectory(architecture)
 
 # The docker-compose five-agent run on podman (slow: builds an image; label "containers").
 add_test(NAME containers_compose COMMAND ${CMAKE_SOURCE_DIR}/tests/containers/test_compose.sh)

@@ -9,6 +9,7 @@
 #include <exception>
 #include <string>
 
+#include "convoy/agent/agent.h"
 #include "convoy/common/data_files.h"
 #include "convoy/common/process_cpu.h"
 #include "convoy/common/shutdown.h"

@@ -12,12 +12,10 @@ std::string find_data_file(std::string_view relative) {
   if (!ec) {
     const fs::path bin = exe.parent_path();
     for (const fs::path& p :
-         {bin / ".." / ".." / rel, bin / ".." / "share" / "convoy-dds" / rel, bin / ".." / rel}) {
+         {bin / ".." / "share" / "convoy-dds" / rel, bin / ".." / ".." / rel, bin / ".." / rel}) {
       if (fs::is_regular_file(p, ec)) return fs::weakly_canonical(p, ec).string();
     }
   }
-  const fs::path src = fs::path(CONVOY_SOURCE_DIR) / rel;
-  if (fs::is_regular_file(src, ec)) return src.string();
   return std::string(relative);
 }
 

@@ -68,7 +68,7 @@ std::vector<fleet::FleetMessage> GroundStation::poll(double timeout_s) {
   std::vector<fleet::FleetMessage> clean;
   clean.reserve(inbox.size());
   for (auto& m : inbox) {
-    if (agent::sanitize(m, rejected_)) clean.push_back(std::move(m));
+    if (fleet::sanitize(m, rejected_)) clean.push_back(std::move(m));
   }
   return clean;
 }

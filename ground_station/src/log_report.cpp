@@ -22,7 +22,7 @@ metrics::TrackSample interpolate(const fleet::NodeReport& a, const fleet::NodeRe
 
 }  // namespace
 
-runner::RunResult report_from_log(const FleetLog& log, const ReportOptions& options) {
+metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   double start_s = -1.0;
   double end_s = -1.0;
@@ -53,7 +53,7 @@ runner::RunResult report_from_log(const FleetLog& log, const ReportOptions& opti
   }
   if (end_s < 0.0) end_s = last_report_s;
 
-  runner::RunResult r;
+  metrics::RunResult r;
   r.policy = behaviours::policy_from_string(log.header.policy(), "log header policy");
   r.agents = log.header.vehicles();
   r.seed = log.header.seed();

@@ -31,9 +31,9 @@
 #include "convoy/gs/ground_station.h"
 #include "convoy/gs/log_report.h"
 #include "convoy/gs/status_board.h"
+#include "convoy/metrics/run_report.h"
 #include "convoy/mission/mission_loader.h"
 #include "convoy/mission/mission_options.h"
-#include "convoy/runner/run_report.h"
 
 namespace {
 
@@ -291,19 +291,19 @@ int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
 
 int report(const ReportArgs& a) {
   const convoy::gs::FleetLog log = convoy::gs::read_log(a.file);
-  const convoy::runner::RunResult r = convoy::gs::report_from_log(log);
+  const convoy::metrics::RunResult r = convoy::gs::report_from_log(log);
   if (a.json) {
     std::cout
-        << nlohmann::json{{"runs", nlohmann::json::array({convoy::runner::run_to_json(r)})}}.dump()
+        << nlohmann::json{{"runs", nlohmann::json::array({convoy::metrics::run_to_json(r)})}}.dump()
         << "\n";
   } else {
-    convoy::runner::print_run_table(r);
+    convoy::metrics::print_run_table(r);
     if (log.truncated) std::printf("(the log's last record was cut short and is skipped)\n");
   }
   if (!a.out.empty()) {
     std::filesystem::create_directories(a.out);
-    convoy::runner::write_run_csv(a.out, r);
-    if (!convoy::runner::plot_runs(a.out, "convoy_gs")) return 1;
+    convoy::metrics::write_run_csv(a.out, r);
+    if (!convoy::metrics::plot_runs(a.out, "convoy_gs")) return 1;
   }
   return r.convoy_formed ? 0 : 3;
 }

@@ -9,7 +9,7 @@ namespace {
 
 void BM_HullFleetStep(benchmark::State& state) {
   const auto hulls = static_cast<std::size_t>(state.range(0));
-  convoy::hull::EnvironmentParams env;
+  convoy::EnvironmentParams env;
   env.wind_mean_speed_mps = 5.0;  // exercise the wind load path too
   env.gust_speed_std_mps = 0.75;
   env.current_east_mps = 0.1;

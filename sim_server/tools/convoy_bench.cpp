@@ -18,9 +18,10 @@
 #include <nlohmann/json.hpp>
 
 #include "convoy/common/data_files.h"
+#include "convoy/metrics/run_report.h"
 #include "convoy/mission/mission_loader.h"
 #include "convoy/runner/convoy_run.h"
-#include "convoy/runner/run_report.h"
+#include "convoy/runner/decisions_csv.h"
 
 namespace {
 
@@ -122,14 +123,17 @@ int main(int argc, char** argv) {
       }
       const RunResult r = convoy::runner::run_convoy(mission, options);
       if (json) {
-        runs.push_back(convoy::runner::run_to_json(r));
+        runs.push_back(convoy::metrics::run_to_json(r));
       } else {
-        convoy::runner::print_run_table(r);
+        convoy::metrics::print_run_table(r);
       }
-      if (!out_dir.empty()) convoy::runner::write_run_csv(out_dir, r);
+      if (!out_dir.empty()) {
+        convoy::metrics::write_run_csv(out_dir, r);
+        convoy::runner::write_decisions_csv(out_dir, r);
+      }
     }
     if (json) std::cout << nlohmann::json{{"runs", runs}}.dump() << "\n";
-    if (!out_dir.empty() && !convoy::runner::plot_runs(out_dir, "convoy_bench")) return 1;
+    if (!out_dir.empty() && !convoy::metrics::plot_runs(out_dir, "convoy_bench")) return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "convoy_bench: %s\n", e.what());
     return 1;

@@ -25,7 +25,6 @@
 #include "convoy/hull/hull_fleet.h"
 #include "convoy/mission/mission_loader.h"
 #include "convoy/mission/mission_options.h"
-#include "convoy/runner/convoy_run.h"
 #include "convoy_typesPubSubTypes.h"
 
 int main(int argc, char** argv) {
@@ -93,7 +92,7 @@ int main(int argc, char** argv) {
     }
     double complete_s = -1.0;
 
-    convoy::hull::EnvironmentParams env = m.environment;
+    convoy::EnvironmentParams env = m.environment;
     env.seed = m.seed;
     convoy::hull::HullFleet hulls(convoy::hull::HeronParams{}, env,
                                   convoy::hull::IntegratorParams{});

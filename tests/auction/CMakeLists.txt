@@ -1,1 +1,2 @@
 convoy_test(test_auction_engine test_auction_engine.cpp convoy_auction)
+convoy_test(test_dubins_bid test_dubins_bid.cpp convoy_auction)

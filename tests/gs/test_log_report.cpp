@@ -120,7 +120,7 @@ FleetLog straight_run(const std::vector<std::string>& names, const std::vector<d
 }
 
 TEST(LogReport, HeaderAndWindowFromTheWaypointTaskToTheRouteComplete) {
-  const runner::RunResult r =
+  const metrics::RunResult r =
       report_from_log(straight_run({"a", "b", "c"}, {0.0, kRd_m, 2.0 * kRd_m}, 3));
   EXPECT_EQ(r.policy, behaviours::Policy::kPd);
   EXPECT_EQ(r.agents, 3);
@@ -136,7 +136,7 @@ TEST(LogReport, HeaderAndWindowFromTheWaypointTaskToTheRouteComplete) {
 }
 
 TEST(LogReport, LongestConvoyChainGivesTheOrderAndTheTracks) {
-  const runner::RunResult r =
+  const metrics::RunResult r =
       report_from_log(straight_run({"a", "b", "c"}, {0.0, kRd_m, 2.0 * kRd_m}, 3));
   EXPECT_EQ(r.chain, (std::vector<std::string>{"a", "b", "c"}));
   EXPECT_TRUE(r.convoy_formed);
@@ -154,7 +154,7 @@ TEST(LogReport, LongestConvoyChainGivesTheOrderAndTheTracks) {
 }
 
 TEST(LogReport, FollowersExactlyRdBehindOnTheTrailAreAlwaysInRange) {
-  const runner::RunResult r =
+  const metrics::RunResult r =
       report_from_log(straight_run({"a", "b", "c"}, {0.0, kRd_m, 2.0 * kRd_m}, 3));
   const metrics::ConvoyMetrics& m = r.metrics;
   ASSERT_EQ(m.followers.size(), 2u);
@@ -182,7 +182,7 @@ TEST(LogReport, FollowersExactlyRdBehindOnTheTrailAreAlwaysInRange) {
 
 TEST(LogReport, FollowerLaggingTenMetresBeyondRdIsNeverInRange) {
   // b lags r_d + 10 m behind a; c keeps r_d behind b.
-  const runner::RunResult r =
+  const metrics::RunResult r =
       report_from_log(straight_run({"a", "b", "c"}, {0.0, kRd_m + 10.0, 2.0 * kRd_m + 10.0}, 3));
   const metrics::ConvoyMetrics& m = r.metrics;
   ASSERT_EQ(m.followers.size(), 2u);
@@ -203,7 +203,7 @@ TEST(LogReport, VehicleOutsideTheChainIsTrackedLastAndTheConvoyIsNotFormed) {
     const double t = kT0_s + 0.5 * i;
     add(log, report("aaa", -50.0, 0.0, 0.0, 0.0, t), t);  // sorts first by name, not placed
   }
-  const runner::RunResult r = report_from_log(log);
+  const metrics::RunResult r = report_from_log(log);
   EXPECT_FALSE(r.convoy_formed);  // 3 in the chain of 4 vehicles
   ASSERT_EQ(r.tracks.size(), 4u);
   EXPECT_EQ(r.tracks[0].name, "a");
@@ -218,7 +218,7 @@ TEST(LogReport, VehicleOutsideTheChainIsTrackedLastAndTheConvoyIsNotFormed) {
 TEST(LogReport, ChainVehicleWithoutNodeReportsLeavesTheConvoyUnformedAndUnmeasured) {
   FleetLog log = straight_run({"a", "b"}, {0.0, kRd_m}, 3);
   add(log, convoy_task(20, kT0_s + 1.0, {"a", "b", "c"}), kT0_s + 1.0);  // c never reports
-  const runner::RunResult r = report_from_log(log);
+  const metrics::RunResult r = report_from_log(log);
   EXPECT_EQ(r.chain, (std::vector<std::string>{"a", "b", "c"}));
   EXPECT_FALSE(r.convoy_formed);
   ASSERT_EQ(r.tracks.size(), 3u);
@@ -233,7 +233,7 @@ TEST(LogReport, TracksAreResampledLinearlyWithHeadingsAlongTheShorterArc) {
   add(log, report("a", 0.0, 0.0, 350.0, 1.0, 0.0), 0.0);
   add(log, report("a", 1.0, 2.0, 10.0, 2.0, 1.0), 1.0);
   add(log, report("a", 2.0, 2.0, 30.0, 2.0, 2.0), 2.0);
-  const runner::RunResult r = report_from_log(log);  // no route complete: ends at 2 s
+  const metrics::RunResult r = report_from_log(log);  // no route complete: ends at 2 s
   EXPECT_DOUBLE_EQ(r.sim_seconds, 2.0);
   ASSERT_EQ(r.tracks.size(), 1u);
   const std::vector<metrics::TrackSample>& s = r.tracks[0].samples;
@@ -278,7 +278,7 @@ TEST(LogReport, LogWithoutAWaypointTaskStartsAtTheFirstNodeReport) {
       first_report_s = std::min(first_report_s, n->stamp_s);
     }
   }
-  const runner::RunResult r = report_from_log(log);
+  const metrics::RunResult r = report_from_log(log);
   EXPECT_TRUE(r.convoy_formed);
   ASSERT_FALSE(r.tracks.empty());
   ASSERT_FALSE(r.tracks.front().samples.empty());

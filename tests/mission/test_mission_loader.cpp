@@ -326,7 +326,7 @@ TEST(MissionLoader, EveryFieldLands) {
   EXPECT_EQ(c.op_region.mode, OpRegionMode::kRecover);
   EXPECT_EQ(c.op_region.priority, 310.0);
 
-  const hull::EnvironmentParams& env = c.environment;
+  const EnvironmentParams& env = c.environment;
   EXPECT_EQ(env.current_east_mps, 0.1);
   EXPECT_EQ(env.current_north_mps, -0.2);
   EXPECT_EQ(env.wind_mean_speed_mps, 3.0);

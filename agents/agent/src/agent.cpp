@@ -10,10 +10,6 @@ namespace convoy::agent {
 
 namespace {
 
-constexpr double kMaxCoordinateM = 1e6;
-constexpr double kMaxSpeedMps = 50.0;
-constexpr std::size_t kMaxNameLength = 64;
-constexpr std::size_t kMaxRoutePoints = 10000;
 // Command ids remembered so that re-sent copies are not applied twice; an operator never has
 // this many commands in flight.
 constexpr std::size_t kRememberedCommands = 256;
@@ -24,17 +20,6 @@ constexpr double kDockingBlockedS = 10.0;
 constexpr double kDockingDetourS = 30.0;
 // Speed at which a returning vehicle turns away from a hull close ahead.
 constexpr double kCloseTurnSpeedMps = 0.2;
-
-bool finite_all(std::initializer_list<double> values) {
-  for (double v : values) {
-    if (!std::isfinite(v)) return false;
-  }
-  return true;
-}
-
-bool coordinate_ok(double v) {
-  return std::abs(v) <= kMaxCoordinateM;
-}
 
 }  // namespace
 
@@ -53,154 +38,6 @@ std::optional<Role> role_from_string(const std::string& text) {
     if (text == to_string(r)) return r;
   }
   return std::nullopt;
-}
-
-bool valid_vehicle_name(const std::string& name) {
-  if (name.empty() || name.size() > kMaxNameLength) return false;
-  for (char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_' || c == '-';
-    if (!ok) return false;
-  }
-  return true;
-}
-
-bool sanitize(const fleet::FleetMessage& message, RejectCounters& counters) {
-  const auto reject = [](std::uint64_t& counter) {
-    ++counter;
-    return false;
-  };
-  struct Visitor {
-    RejectCounters& c;
-    decltype(reject)& r;
-    bool operator()(const fleet::TrajectoryPoint& m) const {
-      if (!valid_vehicle_name(m.sender) || !valid_vehicle_name(m.recipient)) return r(c.bad_name);
-      if (!finite_all(
-              {m.x_m, m.y_m, m.seed_time_s, m.speed_mps, m.heading_deg, m.turn_rate_degps})) {
-        return r(c.non_finite);
-      }
-      if (!coordinate_ok(m.x_m) || !coordinate_ok(m.y_m) || m.speed_mps < 0.0 ||
-          m.speed_mps > kMaxSpeedMps || std::abs(m.turn_rate_degps) > 360.0) {
-        return r(c.out_of_range);
-      }
-      return true;
-    }
-    bool operator()(const fleet::NeighbourError& m) const {
-      if (!valid_vehicle_name(m.vehicle)) return r(c.bad_name);
-      if (!finite_all({m.range_error_m, m.speed_error_mps, m.stamp_s})) return r(c.non_finite);
-      if (m.rank < 1 || m.rank > 1000 || std::abs(m.range_error_m) > kMaxCoordinateM ||
-          std::abs(m.speed_error_mps) > kMaxSpeedMps) {
-        return r(c.out_of_range);
-      }
-      return true;
-    }
-    bool operator()(const fleet::NodeReport& m) const {
-      if (!valid_vehicle_name(m.vehicle)) return r(c.bad_name);
-      if (!finite_all({m.x_m, m.y_m, m.heading_deg, m.speed_mps, m.stamp_s})) {
-        return r(c.non_finite);
-      }
-      if (!coordinate_ok(m.x_m) || !coordinate_ok(m.y_m) || m.speed_mps < 0.0 ||
-          m.speed_mps > kMaxSpeedMps) {
-        return r(c.out_of_range);
-      }
-      return true;
-    }
-    bool operator()(const fleet::Task& m) const {
-      if (!valid_vehicle_name(m.issuer)) return r(c.bad_name);
-      if (m.kind == fleet::TaskKind::kConvoy && !valid_vehicle_name(m.target)) {
-        return r(c.bad_name);
-      }
-      for (const std::string& n : m.chain) {
-        if (!valid_vehicle_name(n)) return r(c.bad_name);
-      }
-      if (!finite_all({m.posted_s, m.speed_mps, m.target_x_m, m.target_y_m})) {
-        return r(c.non_finite);
-      }
-      if (m.points.size() > kMaxRoutePoints || m.chain.size() > 1000 || m.laps < 1 ||
-          m.laps > 1000 || m.speed_mps <= 0.0 || m.speed_mps > 2.0 ||
-          (m.kind == fleet::TaskKind::kWaypoint && m.points.empty())) {
-        return r(c.out_of_range);
-      }
-      for (const Point2& p : m.points) {
-        if (!finite_all({p.x_m, p.y_m})) return r(c.non_finite);
-        if (!coordinate_ok(p.x_m) || !coordinate_ok(p.y_m)) return r(c.out_of_range);
-      }
-      return true;
-    }
-    bool operator()(const fleet::Bid& m) const {
-      if (!valid_vehicle_name(m.bidder)) return r(c.bad_name);
-      if (!finite_all({m.cost_m, m.stamp_s})) return r(c.non_finite);
-      if (m.cost_m < 0.0 || m.cost_m > kMaxCoordinateM) return r(c.out_of_range);
-      return true;
-    }
-    bool operator()(const fleet::ConvoyStatus& m) const {
-      if (!valid_vehicle_name(m.vehicle)) return r(c.bad_name);
-      if (!m.target.empty() && !valid_vehicle_name(m.target)) return r(c.bad_name);
-      if (!finite_all({m.range_error_m, m.speed_error_mps, m.desired_speed_mps,
-                       m.desired_heading_deg, m.stamp_s})) {
-        return r(c.non_finite);
-      }
-      if (m.rank < 0 || m.rank > 1000 || m.queue_length < 0 || m.peers_heard < 0 ||
-          m.peers_heard > 100000 || m.behaviours.size() > 1000 || m.role.size() > 16 ||
-          !coordinate_ok(m.range_error_m)) {
-        return r(c.out_of_range);
-      }
-      return true;
-    }
-    bool operator()(const fleet::GroundCommand& m) const {
-      if (!m.vehicle.empty() && !valid_vehicle_name(m.vehicle)) return r(c.bad_name);
-      if (!std::isfinite(m.stamp_s)) return r(c.non_finite);
-      return true;
-    }
-  };
-  return std::visit(Visitor{counters, reject}, message);
-}
-
-void ReturnParams::validate() const {
-  if (home) {
-    require_in_range("agent.return.home.x_m", home->x_m, -kMaxCoordinateM, kMaxCoordinateM);
-    require_in_range("agent.return.home.y_m", home->y_m, -kMaxCoordinateM, kMaxCoordinateM);
-  }
-  require_in_range("agent.return.speed_mps", speed_mps, 0.1, 2.0);
-  require_in_range("agent.return.approach_speed_mps", approach_speed_mps, 0.1, speed_mps);
-  require_positive("agent.return.arrive_radius_m", arrive_radius_m);
-  if (slip_radius_m < arrive_radius_m) {
-    fail_config("agent.return.slip_radius_m", slip_radius_m,
-                "must be at least agent.return.arrive_radius_m");
-  }
-  if (hold_radius_m <= slip_radius_m) {
-    fail_config("agent.return.hold_radius_m", hold_radius_m,
-                "must be larger than agent.return.slip_radius_m");
-  }
-  if (approach_radius_m <= slip_radius_m) {
-    fail_config("agent.return.approach_radius_m", approach_radius_m,
-                "must be larger than agent.return.slip_radius_m");
-  }
-}
-
-void AgentParams::validate() const {
-  if (!valid_vehicle_name(name)) {
-    throw ConfigError("agent.name = " + quote_value(name) + ": must be 1-64 of [A-Za-z0-9_-]");
-  }
-  waypoint.validate();
-  convoy_pd.validate();
-  baseline.validate();
-  collision_avoidance.validate();
-  safety_guard.validate();
-  require_non_negative("agent.lost_run_on_s", lost_run_on_s);
-  op_region.validate();
-  auction.validate();
-  frontseat.validate();
-  return_home.validate();
-  require_positive("agent.in_range_tolerance_m", in_range_tolerance_m);
-  require_positive("agent.node_report_period_s", node_report_period_s);
-  require_positive("agent.status_period_s", status_period_s);
-  require_positive("agent.contact_timeout_s", contact_timeout_s);
-  require_positive("agent.contact_silent_s", contact_silent_s);
-  if (contact_silent_s > contact_timeout_s) {
-    fail_config("agent.contact_silent_s", contact_silent_s, "must be <= agent.contact_timeout_s");
-  }
-  require_positive("agent.peer_lost_timeout_s", peer_lost_timeout_s);
 }
 
 Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
@@ -242,7 +79,7 @@ Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
 }
 
 void Agent::handle(const fleet::FleetMessage& message) {
-  if (!sanitize(message, rejected_)) return;
+  if (!fleet::sanitize(message, rejected_)) return;
   if (const auto* p = std::get_if<fleet::TrajectoryPoint>(&message)) {
     convoy_pd_->receive_point(*p);
   } else if (const auto* e = std::get_if<fleet::NeighbourError>(&message)) {

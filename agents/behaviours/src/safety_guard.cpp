@@ -9,33 +9,6 @@
 
 namespace convoy::behaviours {
 
-void SafetyGuardParams::validate(const std::string& p) const {
-  require_positive(p + ".clear_distance_m", clear_distance_m);
-  require_positive(p + ".escape_distance_m", escape_distance_m);
-  if (escape_distance_m > clear_distance_m) {
-    fail_config(p + ".escape_distance_m", escape_distance_m, "must be <= clear_distance_m");
-  }
-  if (escape_range_m < clear_distance_m) {
-    fail_config(p + ".escape_range_m", escape_range_m, "must be >= clear_distance_m");
-  }
-  require_positive(p + ".horizon_s", horizon_s);
-  require_positive(p + ".step_s", step_s);
-  if (step_s > horizon_s) fail_config(p + ".step_s", step_s, "must be <= horizon_s");
-  require_positive(p + ".speed_time_constant_s", speed_time_constant_s);
-  require_positive(p + ".min_turn_radius_m", min_turn_radius_m);
-  require_non_negative(p + ".turn_radius_per_speed_s", turn_radius_per_speed_s);
-  require_in_range(p + ".max_turn_rate_degps", max_turn_rate_degps, 1e-3, 360.0);
-  require_non_negative(p + ".turn_time_constant_s", turn_time_constant_s);
-  require_positive(p + ".speed_step_mps", speed_step_mps);
-  require_non_negative(p + ".creep_speed_mps", creep_speed_mps);
-  require_in_range(p + ".course_step_deg", course_step_deg, 0.1, 90.0);
-  require_positive(p + ".contact_timeout_s", contact_timeout_s);
-  require_positive(p + ".pivot_rate_degps", pivot_rate_degps);
-  require_positive(p + ".pivot_time_constant_s", pivot_time_constant_s);
-  require_non_negative(p + ".pivot_max_speed_mps", pivot_max_speed_mps);
-  require_in_range(p + ".pivot_done_deg", pivot_done_deg, 1.0, 90.0);
-}
-
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();

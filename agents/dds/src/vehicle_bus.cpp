@@ -26,7 +26,7 @@ bool finite(std::initializer_list<double> values) {
 
 }  // namespace
 
-bool valid_nav(const agent::NavInput& n) {
+bool valid_nav(const NavState& n) {
   if (!finite({n.x_m, n.y_m, n.heading_deg, n.speed_mps, n.yaw_rate_degps, n.stamp_s})) {
     return false;
   }
@@ -54,11 +54,11 @@ AgentBusLink::~AgentBusLink() {
   waitset_.detach_condition(nav_r_->get_statuscondition());
 }
 
-std::optional<agent::NavInput> AgentBusLink::wait_nav(double timeout_s) {
-  std::optional<agent::NavInput> newest;
+std::optional<NavState> AgentBusLink::wait_nav(double timeout_s) {
+  std::optional<NavState> newest;
   auto drain = [&] {
     for (const auto& s : take_all<convoy_idl::NavigationState>(nav_r_, &participant_)) {
-      const agent::NavInput n = nav_from_wire(s);
+      const NavState n = nav_from_wire(s);
       if (s.vehicle() != vehicle_ || !valid_nav(n)) {
         ++rejected_;
         continue;
@@ -89,7 +89,7 @@ SimBusLink::SimBusLink(Participant& p, const std::vector<std::string>& vehicles)
   }
 }
 
-void SimBusLink::publish_nav(std::size_t index, const agent::NavInput& nav,
+void SimBusLink::publish_nav(std::size_t index, const NavState& nav,
                              double course_over_ground_deg) {
   convoy_idl::NavigationState w = nav_to_wire(vehicles_[index], nav, course_over_ground_deg);
   nav_w_[index]->write(&w);

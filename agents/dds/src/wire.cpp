@@ -198,7 +198,7 @@ std::optional<fleet::GroundCommand> from_wire(const convoy_idl::GroundCommand& w
   return m;
 }
 
-convoy_idl::NavigationState nav_to_wire(const std::string& vehicle, const agent::NavInput& nav,
+convoy_idl::NavigationState nav_to_wire(const std::string& vehicle, const NavState& nav,
                                         double course_over_ground_deg) {
   convoy_idl::NavigationState w;
   w.vehicle(vehicle);
@@ -212,8 +212,8 @@ convoy_idl::NavigationState nav_to_wire(const std::string& vehicle, const agent:
   return w;
 }
 
-agent::NavInput nav_from_wire(const convoy_idl::NavigationState& w) {
-  return agent::NavInput{
+NavState nav_from_wire(const convoy_idl::NavigationState& w) {
+  return NavState{
       w.x_m(),    w.y_m(), w.heading_deg(), w.speed_over_ground_mps(), w.yaw_rate_degps(),
       w.stamp_s()};
 }

@@ -248,7 +248,7 @@ void read_collision_avoidance(const pb::CollisionAvoidance& in,
   if (in.has_turn_rate_degps()) out.turn_rate_degps = in.turn_rate_degps();
 }
 
-void read_environment(const pb::Environment& in, hull::EnvironmentParams& out) {
+void read_environment(const pb::Environment& in, EnvironmentParams& out) {
   if (in.has_current_east_mps()) out.current_east_mps = in.current_east_mps();
   if (in.has_current_north_mps()) out.current_north_mps = in.current_north_mps();
   if (in.has_wind_mean_speed_mps()) out.wind_mean_speed_mps = in.wind_mean_speed_mps();

@@ -42,7 +42,7 @@ ScheduledCommand parse_scheduled_command(const std::string& text, const std::str
   }
   if (colon != std::string::npos) {
     c.command.vehicle = text.substr(colon + 1);
-    if (!agent::valid_vehicle_name(c.command.vehicle)) {
+    if (!fleet::valid_vehicle_name(c.command.vehicle)) {
       return fail("vehicle " + quote_value(c.command.vehicle) + " is not a vehicle name");
     }
   }
@@ -56,7 +56,7 @@ ScheduledFailure parse_scheduled_failure(const std::string& text, const std::str
   }
   ScheduledFailure f;
   f.vehicle = text.substr(0, at);
-  if (!agent::valid_vehicle_name(f.vehicle)) {
+  if (!fleet::valid_vehicle_name(f.vehicle)) {
     throw ConfigError(key + " = " + quote_value(text) + ": vehicle " + quote_value(f.vehicle) +
                       " is not a vehicle name");
   }

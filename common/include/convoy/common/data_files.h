@@ -7,10 +7,11 @@
 
 namespace convoy {
 
-/// The path of `relative` (e.g. "missions/stress_circuit.pbtxt"), looked up, first hit wins:
-/// beside the build tree of the running executable (<exe>/../../), in an installed tree
-/// (<exe>/../share/convoy-dds/), in the source tree this was built from; else `relative` itself,
-/// so that the caller's "cannot open" names what was looked for.
+/// The path of `relative` (e.g. "missions/stress_circuit.pbtxt"), looked up relative to the
+/// running executable, first hit wins: in an installed tree (<exe>/../share/convoy-dds/), in the
+/// source tree of a build tree (<exe>/../../, for build/bin/), beside it (<exe>/../); else
+/// `relative` itself, so that the caller's "cannot open" names what was looked for. Never the
+/// compiled-in source directory: an installed tree must run with no checkout.
 std::string find_data_file(std::string_view relative);
 
 }  // namespace convoy

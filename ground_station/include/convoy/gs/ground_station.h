@@ -7,11 +7,11 @@
 #include <set>
 #include <string>
 
-#include "convoy/agent/agent.h"
 #include "convoy/dds/dds_fleet_port.h"
 #include "convoy/dds/discovery_tracker.h"
 #include "convoy/dds/vehicle_bus.h"
 #include "convoy/fleet/messages.h"
+#include "convoy/fleet/sanitize.h"
 
 namespace convoy::gs {
 
@@ -26,7 +26,7 @@ class GroundStation {
   /// that fail the agents' sanitising (NaN, inf, out of range, bad names) are dropped and
   /// counted, never shown, logged or reported.
   std::vector<fleet::FleetMessage> poll(double timeout_s);
-  const agent::RejectCounters& rejected() const { return rejected_; }
+  const fleet::RejectCounters& rejected() const { return rejected_; }
   void publish(const fleet::FleetMessage& message) { port_.publish(message); }
   /// Waits (wall time) until every matched reader acknowledged what was published, or timeout.
   void flush(double timeout_s);
@@ -47,7 +47,7 @@ class GroundStation {
   std::unique_ptr<dds::DdsFleetPort> port_ptr_;
   dds::DdsFleetPort& port_;
   std::unique_ptr<dds::ClockReader> clock_;
-  agent::RejectCounters rejected_;
+  fleet::RejectCounters rejected_;
 };
 
 }  // namespace convoy::gs

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "convoy/gs/fleet_log.h"
-#include "convoy/runner/convoy_run.h"
+#include "convoy/metrics/run_result.h"
 
 namespace convoy::gs {
 
@@ -21,6 +21,6 @@ struct ReportOptions {
 };
 
 /// Throws std::runtime_error when the log holds no node report.
-runner::RunResult report_from_log(const FleetLog& log, const ReportOptions& options = {});
+metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& options = {});
 
 }  // namespace convoy::gs

@@ -11,7 +11,7 @@
 
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 
-#include "convoy/agent/agent.h"
+#include "convoy/common/nav_state.h"
 #include "convoy/dds/participant.h"
 #include "convoy/frontseat/thrust_mixer.h"
 
@@ -19,7 +19,7 @@ namespace convoy::dds {
 
 /// Plausibility of a navigation sample: finite, |x|,|y| <= 1e6 m, heading in [0, 360],
 /// |speed| <= 50 m/s, |yaw rate| <= 720 deg/s, stamp >= 0.
-bool valid_nav(const agent::NavInput& nav);
+bool valid_nav(const NavState& nav);
 /// Plausibility of a thruster command: finite, each side in [-100, 100] %, stamp >= 0.
 bool valid_thrust(double left_pct, double right_pct, double stamp_s);
 
@@ -29,7 +29,7 @@ class AgentBusLink {
   ~AgentBusLink();
   /// The newest navigation sample that arrives within timeout_s of wall time (older ones in
   /// the same batch are skipped: the control loop wants the latest).
-  std::optional<agent::NavInput> wait_nav(double timeout_s);
+  std::optional<NavState> wait_nav(double timeout_s);
   void send(const frontseat::ThrusterPair& command, double stamp_s);
   std::uint64_t rejected() const { return rejected_; }
 
@@ -52,7 +52,7 @@ struct HullCommand {
 class SimBusLink {
  public:
   SimBusLink(Participant& participant, const std::vector<std::string>& vehicles);
-  void publish_nav(std::size_t index, const agent::NavInput& nav, double course_over_ground_deg);
+  void publish_nav(std::size_t index, const NavState& nav, double course_over_ground_deg);
   /// The newest valid command per hull since the last call.
   std::vector<HullCommand> take_commands();
   std::uint64_t rejected() const { return rejected_; }

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "convoy/agent/agent.h"
+#include "convoy/common/nav_state.h"
 #include "convoy/fleet/messages.h"
 #include "convoy/frontseat/thrust_mixer.h"
 #include "convoy_types.h"
@@ -31,9 +31,9 @@ std::optional<fleet::ConvoyStatus> from_wire(const convoy_idl::ConvoyStatus& w);
 /// Empty for a command kind this build does not know: never read as some other command.
 std::optional<fleet::GroundCommand> from_wire(const convoy_idl::GroundCommand& w);
 
-convoy_idl::NavigationState nav_to_wire(const std::string& vehicle, const agent::NavInput& nav,
+convoy_idl::NavigationState nav_to_wire(const std::string& vehicle, const NavState& nav,
                                         double course_over_ground_deg);
-agent::NavInput nav_from_wire(const convoy_idl::NavigationState& w);
+NavState nav_from_wire(const convoy_idl::NavigationState& w);
 
 convoy_idl::ThrusterCommand thrust_to_wire(const std::string& vehicle,
                                            const frontseat::ThrusterPair& cmd, double stamp_s);

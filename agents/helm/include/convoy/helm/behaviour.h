@@ -10,19 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "convoy/common/nav_state.h"
 #include "convoy/helm/decision_domain.h"
 
 namespace convoy::helm {
 
-/// Own navigation as the helm sees it (sim-time stamped).
-struct OwnNav {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double heading_deg = 0.0;
-  double speed_mps = 0.0;
-  double yaw_rate_degps = 0.0;
-  double stamp_s = 0.0;
-};
+/// Own navigation as the helm sees it (sim-time stamped): the vehicle bus's navigation.
+using OwnNav = convoy::NavState;
 
 /// Another vehicle, from its node reports.
 struct Contact {

@@ -9,9 +9,9 @@
 
 #include "convoy/auction/auction_params.h"
 #include "convoy/behaviours/params.h"
+#include "convoy/common/environment_params.h"
 #include "convoy/fleet/comms_params.h"
 #include "convoy/frontseat/frontseat.h"
-#include "convoy/hull/environment.h"
 
 namespace convoy::mission {
 
@@ -34,7 +34,7 @@ struct MissionConfig {
   behaviours::BaselineParams baseline;
   behaviours::CollisionAvoidanceParams collision_avoidance;
   behaviours::OpRegionParams op_region;  ///< empty polygon: none
-  hull::EnvironmentParams environment;
+  EnvironmentParams environment;
   fleet::CommsParams comms;
   auction::AuctionParams auction;
   frontseat::FrontseatParams frontseat;  ///< control_period_s below overrides its own

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "convoy/agent/agent.h"
+#include "convoy/agent/agent_params.h"
 #include "convoy/common/point2.h"
 #include "convoy/mission/mission_config.h"
 

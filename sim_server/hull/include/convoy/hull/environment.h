@@ -1,6 +1,7 @@
 #pragma once
 // Environment acting on every hull: a uniform water current and a uniform wind whose speed and
-// direction gust as seeded first-order Gauss-Markov processes. Both are off by default.
+// direction gust as seeded first-order Gauss-Markov processes (EnvironmentParams, in
+// convoy/common/environment_params.h). Both are off by default.
 //
 // The current drifts hulls: hydrodynamic forces act on the velocity through the water, while
 // position integrates velocity over ground. Wind is expressed as the direction it blows FROM
@@ -8,24 +9,10 @@
 
 #include <cstdint>
 
+#include "convoy/common/environment_params.h"
 #include "convoy/common/seeded_rng.h"
 
 namespace convoy::hull {
-
-struct EnvironmentParams {
-  double current_east_mps = 0.0;
-  double current_north_mps = 0.0;
-  double wind_mean_speed_mps = 0.0;     ///< 0 turns wind (and gusts) off
-  double wind_from_deg = 0.0;           ///< compass direction the wind blows from
-  double gust_speed_std_mps = 0.0;      ///< stationary std dev of the speed gust process
-  double gust_direction_std_deg = 0.0;  ///< stationary std dev of the direction process
-  double gust_time_constant_s = 5.0;    ///< correlation time of both gust processes
-  double air_density_kg_m3 = 1.225;
-  std::uint64_t seed = 1;
-
-  /// Throws convoy::ConfigError naming the key and value of the first bad field.
-  void validate() const;
-};
 
 /// Wind and current at one instant, in world coordinates (east, north).
 struct EnvironmentSample {

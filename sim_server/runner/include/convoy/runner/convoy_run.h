@@ -13,7 +13,7 @@
 
 #include "convoy/agent/agent.h"
 #include "convoy/fleet/memory_bus.h"
-#include "convoy/metrics/convoy_metrics.h"
+#include "convoy/metrics/run_result.h"
 #include "convoy/mission/mission_config.h"
 #include "convoy/mission/mission_options.h"
 
@@ -84,20 +84,9 @@ struct DecisionSample {
   std::string all_stop_reason;  ///< empty unless the helm stopped the vehicle
 };
 
-struct RunResult {
-  behaviours::Policy policy = behaviours::Policy::kPdPsc;
-  int agents = 0;
-  std::uint64_t seed = 0;
-  double ideal_range_m = 0.0;
-  bool convoy_formed = false;  ///< every vehicle in one chain, all agreeing on it
-  std::vector<std::string> chain;
-  metrics::ConvoyMetrics metrics;
-  std::vector<metrics::VehicleTrack> tracks;  ///< in chain order (unplaced vehicles last)
-  double sim_seconds = 0.0;
-  double wall_seconds = 0.0;
-  std::vector<DecisionSample> decisions;  ///< with RunOptions::record_decisions, time order
-  fleet::BusCounters bus;
-  std::uint64_t rejected_samples = 0;
+/// A run's measurements, and what every vehicle decided when RunOptions::record_decisions.
+struct RunResult : metrics::RunResult {
+  std::vector<DecisionSample> decisions;  ///< time order
 };
 
 /// Runs one mission. Throws convoy::ConfigError on an invalid mission or options.

@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "convoy/runner/convoy_run.h"
+#include "convoy/metrics/run_result.h"
 
-namespace convoy::runner {
+namespace convoy::metrics {
 
 /// "ConvoyPD w/ PSC" and so on, as the paper names the policies.
 const char* policy_title(behaviours::Policy policy);
@@ -22,12 +22,12 @@ nlohmann::json run_to_json(const RunResult& run);
 /// Table I for one run, on stdout.
 void print_run_table(const RunResult& run);
 
-/// tracks_<policy>.csv and range_error_<policy>.csv in dir (which must exist), and
-/// decisions_<policy>.csv when the run recorded decisions.
+/// tracks_<policy>.csv and range_error_<policy>.csv in dir (which must exist).
 void write_run_csv(const std::filesystem::path& dir, const RunResult& run);
 
-/// Draws the Fig. 7/8 PNGs from the CSV files in dir with scripts/plot_convoy.py. Returns false
+/// Draws the Fig. 7/8 PNGs from the CSV files in dir with scripts/plot_convoy.py (a data file:
+/// convoy/common/data_files.h). Returns false
 /// (after a one-line message on stderr naming `tool`) when plotting fails.
 bool plot_runs(const std::filesystem::path& dir, const std::string& tool);
 
-}  // namespace convoy::runner
+}  // namespace convoy::metrics
