@@ -50,6 +50,7 @@ add_subdirectory(auction)
 add_subdirectory(agent)
 add_subdirectory(dds)
 add_subdirectory(gs)
+add_subdirectory(interop)
 
 # The docker-compose five-agent run on podman (slow: builds an image; label "containers").
 add_test(NAME containers_compose COMMAND ${CMAKE_SOURCE_DIR}/tests/containers/test_compose.sh)
