@@ -7,6 +7,9 @@
 // Exit: 0 every topic was read and every sample passed, 1 a sample failed or a topic was never
 // heard, 2 bad usage or Cyclone could not be set up.
 
+// clock_gettime(CLOCK_MONOTONIC) is POSIX, not ISO C.
+#define _POSIX_C_SOURCE 200809L
+
 #include <dds/dds.h>
 #include <math.h>
 #include <signal.h>
