@@ -93,7 +93,13 @@ def read_codemodel(build):
     for t in targets.values():
         deps = {targets[d["id"]]["name"] for d in t.get("dependencies", []) if d["id"] in targets}
         sources = [s["path"] for s in t.get("sources", [])]
-        by_name[t["name"]] = {"type": t["type"], "deps": deps, "sources": sources}
+        includes = []
+        for group in t.get("compileGroups", []):
+            for inc in group.get("includes", []):
+                if inc["path"] not in includes:
+                    includes.append(inc["path"])
+        by_name[t["name"]] = {"type": t["type"], "deps": deps, "sources": sources,
+                              "includes": includes}
     return by_name
 
 
@@ -190,21 +196,32 @@ def main():
                     errors.append(f"{os.path.relpath(os.path.join(inc, rel), root)}: header-only "
                                   f"in a directory of {sorted(names)}: give it an owner line")
 
-    def header_owner(inc):
-        if inc in owner:
-            return owner[inc]
-        if inc.startswith("convoy_types"):
-            return "convoy_idl"
-        if inc.endswith(".pb.h"):
-            return "convoy_proto"
-        return None
+    build_abs = os.path.abspath(build)
+    generated = {os.path.join(build_abs, "generated", "idl"): "convoy_idl",
+                 os.path.join(build_abs, "idl"): "convoy_proto"}
+
+    def header_owner(name, inc, src):
+        """The target owning the header `inc` as `name` compiling `src` would find it."""
+        for d in [os.path.dirname(src)] + targets[name]["includes"]:
+            path = os.path.normpath(os.path.join(d, inc))
+            if not os.path.isfile(path):
+                continue
+            d = os.path.normpath(d)
+            if d in generated:
+                return generated[d]
+            if inc in owner and d.endswith(os.sep + "include"):
+                return owner[inc]
+            return None  # the target's own generated code, or a header beside the source
+        # Not on its include path (it would not compile either): still a wrong-way arrow.
+        return owner.get(inc)
 
     # Include arrows: every project source and header of each library and executable.
     files_of = {}
     for name in allowed:
         for src in targets.get(name, {}).get("sources", ()):
             path = os.path.normpath(os.path.join(root, src))
-            if path.startswith(root + os.sep) and os.path.exists(path):
+            if (path.startswith(root + os.sep) and not path.startswith(build_abs + os.sep)
+                    and os.path.exists(path)):
                 files_of.setdefault(name, set()).add(path)
     for inc, name in owner.items():
         for base in dir_targets:
@@ -216,7 +233,7 @@ def main():
             with open(path, errors="replace") as f:
                 text = f.read()
             for m in INCLUDE.finditer(text):
-                dep = header_owner(m.group(1))
+                dep = header_owner(name, m.group(1), path)
                 if dep is None or dep == name or dep in allowed[name]:
                     continue
                 line = text.count("\n", 0, m.start()) + 1
