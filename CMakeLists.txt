@@ -68,3 +68,16 @@ add_subdirectory(sim_server)
 add_subdirectory(agents)
 add_subdirectory(ground_station)
 add_subdirectory(tests)
+
+# cmake --install build --prefix P: the executables in P/bin, and what they look up at run time
+# (missions, QoS profiles, the plot and demo scripts) in P/share/convoy-dds, found relative to
+# the executable (convoy/common/data_files.h), so the tree runs with no source checkout.
+include(GNUInstallDirs)
+install(TARGETS convoy_bench convoy_agent_main sim_server convoy_gs hull_report
+                point_latency_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(CONVOY_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/convoy-dds)
+install(DIRECTORY missions qos DESTINATION ${CONVOY_SHARE_DIR})
+install(PROGRAMS scripts/plot_convoy.py scripts/demo_dds.py scripts/bench_dds.py
+        DESTINATION ${CONVOY_SHARE_DIR}/scripts)
+install(FILES scripts/convoy_fleet.py DESTINATION ${CONVOY_SHARE_DIR}/scripts)
+install(PROGRAMS docker/ground_station.sh DESTINATION ${CONVOY_SHARE_DIR}/docker)

@@ -16,10 +16,10 @@ x-convoy: &convoy
   image: localhost/convoy-dds:latest
   environment:
     CONVOY_PARTICIPANT_PROFILE: convoy_participant_udp
-    FASTDDS_DEFAULT_PROFILES_FILE: /src/qos/convoy_qos.xml
+    FASTDDS_DEFAULT_PROFILES_FILE: /usr/local/share/convoy-dds/qos/convoy_qos.xml
     CONVOY_DOMAIN: "0"
   volumes:
-    - ../qos:/src/qos:ro
+    - ../qos:/usr/local/share/convoy-dds/qos:ro
   networks:
     - fleet
 
@@ -34,28 +34,28 @@ services:
     build:
       context: ..
       dockerfile: docker/Dockerfile
-    command: [sim_server, --mission, /src/missions/stress_circuit.pbtxt, --warp, "10",
+    command: [sim_server, --mission, /usr/local/share/convoy-dds/missions/stress_circuit.pbtxt, --warp, "10",
               --stop-when-complete, --wait-agents-s, "120"]
 
   abe:
     <<: *vehicle
-    command: [convoy_agent, --name, abe, --mission, /src/missions/stress_circuit.pbtxt,
+    command: [convoy_agent, --name, abe, --mission, /usr/local/share/convoy-dds/missions/stress_circuit.pbtxt,
               --exit-after-idle-s, "10", --verbose]
   ben:
     <<: *vehicle
-    command: [convoy_agent, --name, ben, --mission, /src/missions/stress_circuit.pbtxt,
+    command: [convoy_agent, --name, ben, --mission, /usr/local/share/convoy-dds/missions/stress_circuit.pbtxt,
               --exit-after-idle-s, "10", --verbose]
   cal:
     <<: *vehicle
-    command: [convoy_agent, --name, cal, --mission, /src/missions/stress_circuit.pbtxt,
+    command: [convoy_agent, --name, cal, --mission, /usr/local/share/convoy-dds/missions/stress_circuit.pbtxt,
               --exit-after-idle-s, "10", --verbose]
   deb:
     <<: *vehicle
-    command: [convoy_agent, --name, deb, --mission, /src/missions/stress_circuit.pbtxt,
+    command: [convoy_agent, --name, deb, --mission, /usr/local/share/convoy-dds/missions/stress_circuit.pbtxt,
               --exit-after-idle-s, "10", --verbose]
   eve:
     <<: *vehicle
-    command: [convoy_agent, --name, eve, --mission, /src/missions/stress_circuit.pbtxt,
+    command: [convoy_agent, --name, eve, --mission, /usr/local/share/convoy-dds/missions/stress_circuit.pbtxt,
               --exit-after-idle-s, "10", --verbose]
 
   ground_station:
@@ -64,14 +64,14 @@ services:
       - sim_server
     environment:
       CONVOY_PARTICIPANT_PROFILE: convoy_participant_udp
-      FASTDDS_DEFAULT_PROFILES_FILE: /src/qos/convoy_qos.xml
+      FASTDDS_DEFAULT_PROFILES_FILE: /usr/local/share/convoy-dds/qos/convoy_qos.xml
       CONVOY_DOMAIN: "0"
-      CONVOY_MISSION: /src/missions/stress_circuit.pbtxt
+      CONVOY_MISSION: /usr/local/share/convoy-dds/missions/stress_circuit.pbtxt
       CONVOY_OUT: /out
     volumes:
-      - ../qos:/src/qos:ro
+      - ../qos:/usr/local/share/convoy-dds/qos:ro
       - ../out/compose:/out
-    command: [/src/docker/ground_station.sh]
+    command: [/usr/local/share/convoy-dds/docker/ground_station.sh]
 
 networks:
   fleet:

@@ -4,7 +4,7 @@
 # status is the report's: 0 when the convoy formed, 3 when it did not, 1 on an error.
 set -u
 out=${CONVOY_OUT:-/out}
-mission=${CONVOY_MISSION:-/src/missions/stress_circuit.pbtxt}
+mission=${CONVOY_MISSION:-/usr/local/share/convoy-dds/missions/stress_circuit.pbtxt}
 mkdir -p "$out"
 convoy_gs --mission "$mission" log --out "$out/fleet.log" --until-complete &
 log_pid=$!

@@ -54,7 +54,7 @@ def main():
     ap.add_argument("--laps", type=int, default=None)
     ap.add_argument("--domain", type=int, default=80)
     ap.add_argument("--participant-profile", default=None)
-    ap.add_argument("--out", default=os.path.join(convoy_fleet.ROOT, "out", "bench_dds"))
+    ap.add_argument("--out", default=os.path.join(convoy_fleet.OUT_ROOT, "bench_dds"))
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
     rows = []

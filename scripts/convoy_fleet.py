@@ -13,9 +13,17 @@ import subprocess
 import sys
 import time
 
+# ROOT holds missions/, qos/ and scripts/: the source tree, or PREFIX/share/convoy-dds of an
+# installed tree (cmake --install), whose binaries are in PREFIX/bin.
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+INSTALLED = os.path.basename(ROOT) == "convoy-dds" and os.path.isfile(
+    os.path.join(ROOT, "..", "..", "bin", "convoy_gs"))
 # The binaries of the build being tested (ctest sets CONVOY_BIN for build-asan/).
-BIN = os.environ.get("CONVOY_BIN", os.path.join(ROOT, "build", "bin"))
+BIN = os.environ.get("CONVOY_BIN", os.path.normpath(os.path.join(ROOT, "..", "..", "bin"))
+                     if INSTALLED else os.path.join(ROOT, "build", "bin"))
+# Where results go by default: out/ of the source tree, or of the caller's directory for an
+# installed tree (never inside the installed share/).
+OUT_ROOT = os.path.join(os.getcwd() if INSTALLED else ROOT, "out")
 DEFAULT_MISSION = os.path.join(ROOT, "missions", "stress_circuit.pbtxt")
 STATS = re.compile(r"stats (.*)$")
 

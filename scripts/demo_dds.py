@@ -34,7 +34,7 @@ def main():
     ap.add_argument("--agents", type=int, default=None, help="vehicles (default: the mission's 5)")
     ap.add_argument("--domain", type=int, default=int(os.environ.get("CONVOY_DOMAIN", "0")),
                     help="fleet DDS domain (the vehicle bus is domain + 1)")
-    ap.add_argument("--out", default=os.path.join(convoy_fleet.ROOT, "out", "demo"))
+    ap.add_argument("--out", default=os.path.join(convoy_fleet.OUT_ROOT, "demo"))
     ap.add_argument("--quiet", action="store_true", help="no live status table")
     a = ap.parse_args()
 

@@ -53,6 +53,7 @@ add_subdirectory(dds)
 add_subdirectory(gs)
 add_subdirectory(architecture)
 add_subdirectory(interop)
+add_subdirectory(install)
 
 # The docker-compose five-agent run on podman (slow: builds an image; label "containers").
 add_test(NAME containers_compose COMMAND ${CMAKE_SOURCE_DIR}/tests/containers/test_compose.sh)
