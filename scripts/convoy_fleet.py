@@ -248,6 +248,8 @@ def dump_records(log_path, kind):
         for k, v in pat.findall(m.group(3)):
             if v.startswith('"'):
                 rec[k] = v.strip('"')
+            elif re.fullmatch(r"(ROLE|ACTIVITY|COMMAND|POLICY)_[A-Z_]+", v):
+                rec[k] = v.split("_", 1)[1].lower()  # typed enums: ROLE_LEADER -> leader
             elif v in ("true", "false"):
                 rec[k] = v == "true"
             else:

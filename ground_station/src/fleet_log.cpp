@@ -5,11 +5,33 @@
 
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+
+#include "convoy/common/validation.h"
 
 namespace convoy::gs {
 
 namespace pb = convoy::log;
+
+namespace {
+
+// The log's enums are the core's, in the same order, shifted by one: 0 means unset.
+template <class Pb, class E>
+Pb typed(E value) {
+  return static_cast<Pb>(static_cast<int>(value) + 1);
+}
+
+// The typed value, else the text of an older log's legacy field, else nothing.
+template <class E>
+std::optional<E> read_typed(int value, int count, const std::string& legacy,
+                            std::optional<E> (*from_text)(const std::string&)) {
+  if (value >= 1 && value <= count) return static_cast<E>(value - 1);
+  if (value == 0 && !legacy.empty()) return from_text(legacy);
+  return std::nullopt;
+}
+
+}  // namespace
 
 pb::FleetRecord to_record(const fleet::FleetMessage& message, double received_sim_s) {
   pb::FleetRecord r;
@@ -44,7 +66,7 @@ pb::FleetRecord to_record(const fleet::FleetMessage& message, double received_si
           p->set_heading_deg(m.heading_deg);
           p->set_speed_mps(m.speed_mps);
           p->set_stamp_s(m.stamp_s);
-          p->set_mode(m.mode);
+          p->set_role(typed<pb::Role>(m.role));
         } else if constexpr (std::is_same_v<T, fleet::Task>) {
           auto* p = r.mutable_task();
           p->set_task_id(m.task_id);
@@ -70,7 +92,7 @@ pb::FleetRecord to_record(const fleet::FleetMessage& message, double received_si
         } else if constexpr (std::is_same_v<T, fleet::ConvoyStatus>) {
           auto* p = r.mutable_status();
           p->set_vehicle(m.vehicle);
-          p->set_role(m.role);
+          p->set_role(typed<pb::Role>(m.role));
           p->set_target(m.target);
           p->set_rank(m.rank);
           p->set_queue_length(m.queue_length);
@@ -82,13 +104,13 @@ pb::FleetRecord to_record(const fleet::FleetMessage& message, double received_si
           p->set_behaviours(m.behaviours);
           p->set_stamp_s(m.stamp_s);
           p->set_peers_heard(m.peers_heard);
-          p->set_activity(fleet::to_string(m.activity));
+          p->set_activity(typed<pb::Activity>(m.activity));
           p->set_halted(m.halted);
           p->set_last_command_id(m.last_command_id);
           p->set_route_complete(m.route_complete);
         } else if constexpr (std::is_same_v<T, fleet::GroundCommand>) {
           auto* p = r.mutable_ground_command();
-          p->set_kind(fleet::to_string(m.kind));
+          p->set_kind(typed<pb::CommandKind>(m.kind));
           p->set_stamp_s(m.stamp_s);
           p->set_command_id(m.command_id);
           p->set_vehicle(m.vehicle);
@@ -115,8 +137,10 @@ bool from_record(const pb::FleetRecord& r, fleet::FleetMessage& out) {
     }
     case pb::FleetRecord::kNodeReport: {
       const auto& p = r.node_report();
+      const auto role = read_typed(p.role(), 4, p.legacy_mode(), fleet::role_from_string);
+      if (!role) return false;
       out = fleet::NodeReport{p.vehicle(),   p.x_m(),     p.y_m(), p.heading_deg(),
-                              p.speed_mps(), p.stamp_s(), p.mode()};
+                              p.speed_mps(), p.stamp_s(), *role};
       return true;
     }
     case pb::FleetRecord::kTask: {
@@ -147,7 +171,9 @@ bool from_record(const pb::FleetRecord& r, fleet::FleetMessage& out) {
       const auto& p = r.status();
       fleet::ConvoyStatus s;
       s.vehicle = p.vehicle();
-      s.role = p.role();
+      const auto role = read_typed(p.role(), 4, p.legacy_role(), fleet::role_from_string);
+      if (!role) return false;
+      s.role = *role;
       s.target = p.target();
       s.rank = p.rank();
       s.queue_length = p.queue_length();
@@ -160,8 +186,9 @@ bool from_record(const pb::FleetRecord& r, fleet::FleetMessage& out) {
       s.stamp_s = p.stamp_s();
       s.peers_heard = p.peers_heard();
       // Logs written before activities were recorded read as idle.
-      if (!p.activity().empty()) {
-        const auto activity = fleet::activity_from_string(p.activity());
+      if (p.activity() != pb::ACTIVITY_UNSPECIFIED || !p.legacy_activity().empty()) {
+        const auto activity =
+            read_typed(p.activity(), 6, p.legacy_activity(), fleet::activity_from_string);
         if (!activity) return false;
         s.activity = *activity;
       }
@@ -173,7 +200,7 @@ bool from_record(const pb::FleetRecord& r, fleet::FleetMessage& out) {
     }
     case pb::FleetRecord::kGroundCommand: {
       const auto& p = r.ground_command();
-      const auto kind = fleet::command_kind_from_string(p.kind());
+      const auto kind = read_typed(p.kind(), 3, p.legacy_kind(), fleet::command_kind_from_string);
       if (!kind) return false;
       fleet::GroundCommand g;
       g.kind = *kind;
@@ -185,6 +212,27 @@ bool from_record(const pb::FleetRecord& r, fleet::FleetMessage& out) {
     }
     default: return false;
   }
+}
+
+behaviours::Policy header_policy(const pb::LogHeader& header) {
+  const auto text = [](const std::string& t) -> std::optional<behaviours::Policy> {
+    try {
+      return behaviours::policy_from_string(t);
+    } catch (const ConfigError&) {
+      return std::nullopt;
+    }
+  };
+  const auto policy =
+      read_typed<behaviours::Policy>(header.policy(), 3, header.legacy_policy(), +text);
+  if (!policy) {
+    throw std::runtime_error("log header: policy = " + std::to_string(header.policy()) + " \"" +
+                             header.legacy_policy() + "\": names no policy (baseline, pd, pd_psc)");
+  }
+  return *policy;
+}
+
+void set_header_policy(pb::LogHeader& header, behaviours::Policy policy) {
+  header.set_policy(typed<pb::Policy>(policy));
 }
 
 LogWriter::LogWriter(const std::string& path, const pb::LogHeader& header)

@@ -54,7 +54,7 @@ metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& opt
   if (end_s < 0.0) end_s = last_report_s;
 
   metrics::RunResult r;
-  r.policy = behaviours::policy_from_string(log.header.policy(), "log header policy");
+  r.policy = header_policy(log.header);
   r.agents = log.header.vehicles();
   r.seed = log.header.seed();
   r.ideal_range_m = log.header.ideal_range_m();

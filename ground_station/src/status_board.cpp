@@ -56,7 +56,8 @@ std::string StatusBoard::render(double now_s, double stale_s) const {
   std::vector<std::string> order = names();
   auto rank = [this](const std::string& n) {
     const auto it = status_.find(n);
-    if (it == status_.end() || (it->second.role != "leader" && it->second.role != "follower")) {
+    if (it == status_.end() ||
+        (it->second.role != fleet::Role::kLeader && it->second.role != fleet::Role::kFollower)) {
       return 1000;
     }
     return it->second.rank;
@@ -75,15 +76,17 @@ std::string StatusBoard::render(double now_s, double stale_s) const {
     const double silent_s = now_s - last_heard_s(n).value_or(-1e9);
     const std::string heard =
         silent_s > stale_s ? fmt::format("silent {:.0f} s", silent_s) : std::string("now");
-    const bool follower = have && s->second.role == "follower";
+    const bool follower = have && s->second.role == fleet::Role::kFollower;
     const bool on_trail = follower && s->second.activity == fleet::Activity::kConvoying;
     followers += follower ? 1 : 0;
     convoying += on_trail ? 1 : 0;
     in_range += on_trail && s->second.in_range ? 1 : 0;
     out += fmt::format(
         "{:<8}{:<10}{:>3}  {:<8}{:<11}{:>8}{:>9}{:>7}{:>7}{:>4}  {}\n", n,
-        have ? s->second.role : std::string("?"),
-        have && (follower || s->second.role == "leader") ? std::to_string(s->second.rank) : "-",
+        have ? std::string(fleet::to_string(s->second.role)) : std::string("?"),
+        have && (follower || s->second.role == fleet::Role::kLeader)
+            ? std::to_string(s->second.rank)
+            : "-",
         have ? s->second.target : std::string(), have ? state_label(s->second) : std::string("?"),
         on_trail ? fmt::format("{:.2f}", s->second.range_error_m) : std::string("-"),
         on_trail ? fmt::format("{:.2f}", s->second.speed_error_mps) : std::string("-"),

@@ -157,9 +157,10 @@ int post_task(Station& station, const Settings& s, convoy::fleet::Task task, dou
     }
     for (const auto& msg : gs.poll(0.05)) {
       if (const auto* st = std::get_if<convoy::fleet::ConvoyStatus>(&msg)) {
-        const bool won = task.kind == convoy::fleet::TaskKind::kWaypoint
-                             ? st->role == "leader"
-                             : st->role == "follower" && st->target == task.target;
+        const bool won =
+            task.kind == convoy::fleet::TaskKind::kWaypoint
+                ? st->role == convoy::fleet::Role::kLeader
+                : st->role == convoy::fleet::Role::kFollower && st->target == task.target;
         if (won && winner.empty()) winner = st->vehicle;
       }
     }
@@ -256,7 +257,7 @@ int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
   const double start_s = gs.now_s(60.0);
   convoy::log::LogHeader h;
   h.set_mission(s.mission_path);
-  h.set_policy(convoy::behaviours::to_string(m.policy));
+  convoy::gs::set_header_policy(h, m.policy);
   h.set_ideal_range_m(m.policy == convoy::behaviours::Policy::kBaseline
                           ? m.baseline.ideal_range_m
                           : m.convoy_pd.ideal_range_m);

@@ -32,8 +32,8 @@ TEST(Agent, MalformedSamplesNeverReachTheHelm) {
   fleet::FleetPort& port = bus.connect("abe");
   fleet::FleetPort& radio = bus.connect("intruder");
   Agent a(params("abe"), port);
-  radio.publish(fleet::NodeReport{"ben", kNaN, 0.0, 0.0, 1.0, 0.0, "idle"});
-  radio.publish(fleet::NodeReport{"cal", 0.0, 0.0, 0.0, -1.0, 0.0, "idle"});
+  radio.publish(fleet::NodeReport{"ben", kNaN, 0.0, 0.0, 1.0, 0.0, Role::kIdle});
+  radio.publish(fleet::NodeReport{"cal", 0.0, 0.0, 0.0, -1.0, 0.0, Role::kIdle});
   radio.publish(fleet::Bid{1, "", 1.0, 0.0});
   bus.advance_to(0.0);
   a.tick(0.0, NavInput{});
@@ -286,7 +286,7 @@ TEST(Agent, AVehicleSeenReturningLeavesTheChainEvenIfTheCommandWasMissed) {
   Trio trio;
   fleet::FleetPort& radio = trio.bus.connect("radio");
   // b's node report says it is returning (the command to b was lost on the way to c).
-  radio.publish(fleet::NodeReport{"b", 0.0, 30.0, 0.0, 0.0, 100.0, "returning"});
+  radio.publish(fleet::NodeReport{"b", 0.0, 30.0, 0.0, 0.0, 100.0, Role::kReturning});
   trio.run(0.3, {true, false, true});
   EXPECT_EQ(trio.agents[2]->snapshot().target, "a");
   EXPECT_EQ(trio.agents[0]->snapshot().follower, "c");

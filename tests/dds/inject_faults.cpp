@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
       convoy_idl::NodeReport n;  // infinite position
       n.vehicle("ghost" + std::to_string(round));
       n.x_m(inf);
-      n.mode("follower");
+      n.role(convoy_idl::ROLE_FOLLOWER);
       nw->write(&n);
       convoy_idl::Bid b;  // negative cost
       b.task_id(1);

@@ -68,10 +68,10 @@ TEST(DdsFleetPort, EveryKindArrivesIntactAndOwnSamplesStayHome) {
   a.publish(fleet::Bid{7, "abe", 12.25, 12.6});
   a.publish(fleet::TrajectoryPoint{"abe", "ben", 1, 42, 10.5, -3.25, 11.0, 1.2, 90.0, 1.5});
   a.publish(fleet::NeighbourError{"abe", 2, 0.75, -0.1, 13.0});
-  a.publish(fleet::NodeReport{"abe", 1.0, 2.0, 45.0, 1.1, 13.5, "follower"});
+  a.publish(fleet::NodeReport{"abe", 1.0, 2.0, 45.0, 1.1, 13.5, fleet::Role::kFollower});
   fleet::ConvoyStatus st;
   st.vehicle = "abe";
-  st.role = "follower";
+  st.role = fleet::Role::kFollower;
   st.target = "cal";
   st.rank = 2;
   st.in_range = true;
@@ -106,7 +106,7 @@ TEST(DdsFleetPort, EveryKindArrivesIntactAndOwnSamplesStayHome) {
       EXPECT_DOUBLE_EQ(e->range_error_m, 0.75);
       ++seen;
     } else if (const auto* n = std::get_if<fleet::NodeReport>(&m)) {
-      EXPECT_EQ(n->mode, "follower");
+      EXPECT_EQ(n->role, fleet::Role::kFollower);
       ++seen;
     } else if (const auto* s = std::get_if<fleet::ConvoyStatus>(&m)) {
       EXPECT_TRUE(s->in_range);
@@ -146,7 +146,7 @@ TEST(DdsFleetPort, AVehicleThatLeavesIsReportedLost) {
     Participant pa(qos, kDomainLost, "test_abe");
     DdsFleetPort a(pa, "abe");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    a.publish(fleet::NodeReport{"abe", 1.0, 2.0, 45.0, 1.1, 13.5, "follower"});
+    a.publish(fleet::NodeReport{"abe", 1.0, 2.0, 45.0, 1.1, 13.5, fleet::Role::kFollower});
     ASSERT_EQ(collect(b, 1, 3.0).size(), 1u);
   }
   std::vector<std::string> lost;

@@ -214,7 +214,7 @@ TEST(MemoryBus, CountersByKindNameTheKinds) {
   b.publish(Bid{3, "b", 10.0, 0.0});
   NodeReport report;
   report.vehicle = "c";
-  report.mode = "idle";
+  report.role = Role::kIdle;
   c.publish(report);
   bus.advance_to(0.0);
   const auto& k = bus.counters_by_kind();

@@ -24,7 +24,7 @@ TEST(Sanitize, NamesMustBeShortAndPlain) {
 
 TEST(Sanitize, BadSamplesAreDroppedAndCountedByReason) {
   RejectCounters c;
-  NodeReport good{"abe", 1.0, 2.0, 90.0, 1.2, 3.0, "leader"};
+  NodeReport good{"abe", 1.0, 2.0, 90.0, 1.2, 3.0, Role::kLeader};
   EXPECT_TRUE(sanitize(good, c));
   NodeReport nan_pos = good;
   nan_pos.x_m = kNaN;
@@ -73,7 +73,7 @@ TEST(Sanitize, BadSamplesAreDroppedAndCountedByReason) {
 
   ConvoyStatus s;  // what the ground station shows and logs
   s.vehicle = "abe";
-  s.role = "follower";
+  s.role = Role::kFollower;
   s.target = "cal";
   EXPECT_TRUE(sanitize(s, c));
   s.range_error_m = kNaN;

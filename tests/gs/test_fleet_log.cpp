@@ -48,7 +48,7 @@ fleet::Task convoy_task() {
 fleet::ConvoyStatus busy_status() {
   fleet::ConvoyStatus s;
   s.vehicle = "bob";
-  s.role = "follower";
+  s.role = fleet::Role::kFollower;
   s.target = "cat";
   s.rank = 2;
   s.queue_length = 17;
@@ -75,14 +75,14 @@ fleet::NodeReport node_report(const std::string& vehicle, double stamp_s) {
   n.heading_deg = 45.0;
   n.speed_mps = 1.1;
   n.stamp_s = stamp_s;
-  n.mode = "follower";
+  n.role = fleet::Role::kFollower;
   return n;
 }
 
 convoy::log::LogHeader header() {
   convoy::log::LogHeader h;
   h.set_mission("missions/stress_circuit.pbtxt");
-  h.set_policy("pd_psc");
+  set_header_policy(h, behaviours::Policy::kPdPsc);
   h.set_ideal_range_m(7.5);
   h.set_vehicles(5);
   h.set_seed(20260915u);
@@ -181,7 +181,7 @@ TEST(FleetRecord, NodeReportRoundTrips) {
   EXPECT_DOUBLE_EQ(n.heading_deg, 45.0);
   EXPECT_DOUBLE_EQ(n.speed_mps, 1.1);
   EXPECT_DOUBLE_EQ(n.stamp_s, 17.5);
-  EXPECT_EQ(n.mode, "follower");
+  EXPECT_EQ(n.role, fleet::Role::kFollower);
 }
 
 TEST(FleetRecord, ConvoyTaskRoundTripsWithPointsAndChain) {
@@ -245,10 +245,12 @@ TEST(FleetRecord, BidRoundTrips) {
 TEST(FleetRecord, ConvoyStatusRoundTripsWithActivityHaltAndCommandId) {
   const fleet::FleetMessage m = busy_status();
   EXPECT_EQ(to_record(m, 0.0).sample_case(), convoy::log::FleetRecord::kStatus);
-  EXPECT_EQ(to_record(m, 0.0).status().activity(), "returning");
+  EXPECT_EQ(to_record(m, 0.0).status().activity(), convoy::log::ACTIVITY_RETURNING);
+  EXPECT_EQ(to_record(m, 0.0).status().role(), convoy::log::ROLE_FOLLOWER);
+  EXPECT_TRUE(to_record(m, 0.0).status().legacy_role().empty());  // typed only
   const auto s = round_trip<fleet::ConvoyStatus>(m);
   EXPECT_EQ(s.vehicle, "bob");
-  EXPECT_EQ(s.role, "follower");
+  EXPECT_EQ(s.role, fleet::Role::kFollower);
   EXPECT_EQ(s.target, "cat");
   EXPECT_EQ(s.rank, 2);
   EXPECT_EQ(s.queue_length, 17);
@@ -299,7 +301,7 @@ TEST(FleetRecord, GroundCommandRoundTripsWithIdAndVehicle) {
     g.vehicle = "eve";
     const fleet::FleetMessage m = g;
     EXPECT_EQ(to_record(m, 0.0).sample_case(), convoy::log::FleetRecord::kGroundCommand);
-    EXPECT_EQ(to_record(m, 0.0).ground_command().kind(), fleet::to_string(k));
+    EXPECT_EQ(to_record(m, 0.0).ground_command().kind(), static_cast<int>(k) + 1);
     const auto c = round_trip<fleet::GroundCommand>(m);
     EXPECT_EQ(c.kind, k) << fleet::to_string(k);
     EXPECT_DOUBLE_EQ(c.stamp_s, 70.5);
@@ -326,16 +328,51 @@ TEST(FleetRecord, GroundCommandOfUnknownKindIsNoMessage) {
   fleet::GroundCommand g;
   g.command_id = 5;
   convoy::log::FleetRecord r = to_record(g, 1.0);
-  r.mutable_ground_command()->set_kind("self_destruct");
+  r.mutable_ground_command()->set_kind(static_cast<convoy::log::CommandKind>(9));
   fleet::FleetMessage out;
   EXPECT_FALSE(from_record(r, out));
-  r.mutable_ground_command()->set_kind("");
+  r.mutable_ground_command()->set_kind(convoy::log::COMMAND_UNSPECIFIED);
   EXPECT_FALSE(from_record(r, out));
+  r.mutable_ground_command()->set_legacy_kind("self_destruct");  // an older log's text
+  EXPECT_FALSE(from_record(r, out));
+}
+
+// Logs written before the enumerated values were typed hold them as text: still read.
+TEST(FleetRecord, OlderLogsWithTextValuesStillRead) {
+  convoy::log::FleetRecord r = to_record(busy_status(), 1.0);
+  auto* s = r.mutable_status();
+  s->clear_role();
+  s->clear_activity();
+  s->set_legacy_role("leader");
+  s->set_legacy_activity("leading");
+  fleet::FleetMessage out;
+  ASSERT_TRUE(from_record(r, out));
+  EXPECT_EQ(std::get<fleet::ConvoyStatus>(out).role, fleet::Role::kLeader);
+  EXPECT_EQ(std::get<fleet::ConvoyStatus>(out).activity, fleet::Activity::kLeading);
+  s->set_legacy_role("admiral");
+  EXPECT_FALSE(from_record(r, out));
+
+  fleet::GroundCommand g;
+  convoy::log::FleetRecord c = to_record(g, 1.0);
+  c.mutable_ground_command()->clear_kind();
+  c.mutable_ground_command()->set_legacy_kind("resume");
+  ASSERT_TRUE(from_record(c, out));
+  EXPECT_EQ(std::get<fleet::GroundCommand>(out).kind, fleet::GroundCommandKind::kResume);
+
+  convoy::log::LogHeader h;
+  h.set_legacy_policy("baseline");
+  EXPECT_EQ(header_policy(h), behaviours::Policy::kBaseline);
+  h.set_policy(convoy::log::POLICY_PD);  // the typed value wins
+  EXPECT_EQ(header_policy(h), behaviours::Policy::kPd);
+  convoy::log::LogHeader bad;
+  bad.set_legacy_policy("pid");
+  EXPECT_THROW(header_policy(bad), std::runtime_error);
+  EXPECT_THROW(header_policy(convoy::log::LogHeader{}), std::runtime_error);
 }
 
 TEST(FleetRecord, StatusOfUnknownActivityIsNoMessage) {
   convoy::log::FleetRecord r = to_record(busy_status(), 1.0);
-  r.mutable_status()->set_activity("flying");
+  r.mutable_status()->set_activity(static_cast<convoy::log::Activity>(42));
   fleet::FleetMessage out;
   EXPECT_FALSE(from_record(r, out));
 }
@@ -356,7 +393,7 @@ TEST(FleetLogFile, WrittenLogReadsBackHeaderAndRecordsInOrder) {
   const FleetLog log = read_log(path);
   EXPECT_FALSE(log.truncated);
   EXPECT_EQ(log.header.mission(), "missions/stress_circuit.pbtxt");
-  EXPECT_EQ(log.header.policy(), "pd_psc");
+  EXPECT_EQ(header_policy(log.header), behaviours::Policy::kPdPsc);
   EXPECT_DOUBLE_EQ(log.header.ideal_range_m(), 7.5);
   EXPECT_EQ(log.header.vehicles(), 5);
   EXPECT_EQ(log.header.seed(), 20260915u);
@@ -413,7 +450,7 @@ TEST(FleetLogFile, FileCutInsideTheLastRecordKeepsTheCompleteOnesAndIsTruncated)
   ASSERT_EQ(log.messages.size(), 2u);
   EXPECT_EQ(std::get<fleet::NodeReport>(log.messages[0].message).vehicle, "abe");
   EXPECT_EQ(std::get<fleet::NodeReport>(log.messages[1].message).vehicle, "bob");
-  EXPECT_EQ(log.header.policy(), "pd_psc");
+  EXPECT_EQ(header_policy(log.header), behaviours::Policy::kPdPsc);
 }
 
 TEST(FleetLogFile, FileCutOneByteIntoTheLastRecordIsTruncated) {

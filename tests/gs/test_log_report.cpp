@@ -58,7 +58,7 @@ fleet::ConvoyStatus status(const std::string& vehicle, const std::string& role, 
                            double stamp_s) {
   fleet::ConvoyStatus s;
   s.vehicle = vehicle;
-  s.role = role;
+  s.role = *fleet::role_from_string(role);
   s.route_complete = route_complete;
   s.stamp_s = stamp_s;
   return s;
@@ -73,14 +73,14 @@ fleet::NodeReport report(const std::string& vehicle, double x_m, double y_m, dou
   n.heading_deg = heading_deg;
   n.speed_mps = speed_mps;
   n.stamp_s = stamp_s;
-  n.mode = "follower";
+  n.role = fleet::Role::kFollower;
   return n;
 }
 
 convoy::log::LogHeader header(int vehicles) {
   convoy::log::LogHeader h;
   h.set_mission("synthetic");
-  h.set_policy("pd");
+  set_header_policy(h, behaviours::Policy::kPd);
   h.set_ideal_range_m(kRd_m);
   h.set_vehicles(vehicles);
   h.set_seed(42);

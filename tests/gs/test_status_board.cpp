@@ -15,7 +15,7 @@ fleet::ConvoyStatus status(const std::string& vehicle, const std::string& role, 
                            double stamp_s) {
   fleet::ConvoyStatus s;
   s.vehicle = vehicle;
-  s.role = role;
+  s.role = *fleet::role_from_string(role);
   s.rank = rank;
   s.stamp_s = stamp_s;
   s.activity = role == "leader"     ? fleet::Activity::kLeading
@@ -128,7 +128,7 @@ TEST(StatusBoard, NamesCoverVehiclesSeenByStatusOnlyOrNodeReportOnly) {
   EXPECT_EQ(board.vehicles(), 3u);
   EXPECT_EQ(board.status("abe"), nullptr);  // heard, but no status
   ASSERT_NE(board.status("cat"), nullptr);
-  EXPECT_EQ(board.status("cat")->role, "leader");
+  EXPECT_EQ(board.status("cat")->role, fleet::Role::kLeader);
   EXPECT_EQ(board.status("zed"), nullptr);
 }
 

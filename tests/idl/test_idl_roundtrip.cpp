@@ -75,12 +75,12 @@ TEST(IdlRoundTrip, NeighbourErrorNodeReportAndStatus) {
   n.heading_deg(196.0);
   n.speed_mps(1.1);
   n.stamp_s(3.0);
-  n.mode("follower");
+  n.role(convoy_idl::ROLE_FOLLOWER);
   round_trip<convoy_idl::NodeReportPubSubType>(n, "convoy_idl::NodeReport");
 
   convoy_idl::ConvoyStatus s;
   s.vehicle("abe");
-  s.role("follower");
+  s.role(convoy_idl::ROLE_FOLLOWER);
   s.target("deb");
   s.rank(3);
   s.queue_length(17);

@@ -221,9 +221,15 @@ static void on_neighbour_error(const char* topic, const void* sample) {
   out_end();
 }
 
-static int is_role(const char* s) {
-  return strcmp(s, "idle") == 0 || strcmp(s, "leader") == 0 || strcmp(s, "follower") == 0 ||
-         strcmp(s, "returning") == 0;
+// The role's name as our side writes it in logs and tables; NULL for a value not in the IDL.
+static const char* role_name(convoy_idl_Role r) {
+  switch (r) {
+    case convoy_idl_ROLE_IDLE: return "idle";
+    case convoy_idl_ROLE_LEADER: return "leader";
+    case convoy_idl_ROLE_FOLLOWER: return "follower";
+    case convoy_idl_ROLE_RETURNING: return "returning";
+  }
+  return NULL;
 }
 
 static void on_node_report(const char* topic, const void* sample) {
@@ -233,7 +239,8 @@ static void on_node_report(const char* topic, const void* sample) {
   check_range(topic, "heading_deg", r->heading_deg, -MAX_ABS_ANGLE_DEG, MAX_ABS_ANGLE_DEG);
   check_range(topic, "speed_mps", r->speed_mps, -0.5, MAX_SPEED_MPS);
   check_stamp(topic, "stamp_s", r->stamp_s);
-  if (!is_role(r->mode)) fail(topic, "%s: mode '%s' is not a role", r->vehicle, r->mode);
+  const char* role = role_name(r->role);
+  if (role == NULL) fail(topic, "%s: role %d is not a Role", r->vehicle, (int)r->role);
   out_begin(topic);
   out_str("vehicle", r->vehicle);
   out_num("x_m", r->x_m);
@@ -241,7 +248,7 @@ static void on_node_report(const char* topic, const void* sample) {
   out_num("heading_deg", r->heading_deg);
   out_num("speed_mps", r->speed_mps);
   out_num("stamp_s", r->stamp_s);
-  out_str("mode", r->mode);
+  out_str("role", role);
   out_end();
 }
 
@@ -321,10 +328,10 @@ static const char* activity_name(convoy_idl_Activity a) {
 static void check_status_role(const char* topic, const convoy_idl_ConvoyStatus* s) {
   const char* v = s->vehicle;
   const convoy_idl_Activity a = s->activity;
-  if (strcmp(s->role, "leader") == 0) {
+  if (s->role == convoy_idl_ROLE_LEADER) {
     if (s->rank != 0) fail(topic, "%s: leader with rank %d", v, (int)s->rank);
     if (a != convoy_idl_ACTIVITY_LEADING) fail(topic, "%s: leader not leading", v);
-  } else if (strcmp(s->role, "follower") == 0) {
+  } else if (s->role == convoy_idl_ROLE_FOLLOWER) {
     if (s->rank < 1 || s->rank >= g_vehicle_count) {
       fail(topic, "%s: follower with rank %d", v, (int)s->rank);
     }
@@ -333,14 +340,14 @@ static void check_status_role(const char* topic, const convoy_idl_ConvoyStatus* 
     if (a != convoy_idl_ACTIVITY_JOINING && a != convoy_idl_ACTIVITY_CONVOYING) {
       fail(topic, "%s: follower neither joining nor convoying", v);
     }
-  } else if (strcmp(s->role, "idle") == 0) {
+  } else if (s->role == convoy_idl_ROLE_IDLE) {
     if (a != convoy_idl_ACTIVITY_IDLE) fail(topic, "%s: idle role, activity %d", v, (int)a);
-  } else if (strcmp(s->role, "returning") == 0) {
+  } else if (s->role == convoy_idl_ROLE_RETURNING) {
     if (a != convoy_idl_ACTIVITY_RETURNING && a != convoy_idl_ACTIVITY_HOME) {
       fail(topic, "%s: returning role, activity %d", v, (int)a);
     }
   } else {
-    fail(topic, "%s: role '%s' is not a role", v, s->role);
+    fail(topic, "%s: role %d is not a Role", v, (int)s->role);
   }
   if (s->in_range && a != convoy_idl_ACTIVITY_CONVOYING) {
     fail(topic, "%s: in range while not convoying", v);
@@ -368,7 +375,7 @@ static void on_status(const char* topic, const void* sample) {
   check_stamp(topic, "stamp_s", s->stamp_s);
   out_begin(topic);
   out_str("vehicle", s->vehicle);
-  out_str("role", s->role);
+  out_str("role", role_name(s->role));
   out_str("target", s->target);
   out_int("rank", s->rank);
   out_int("queue_length", s->queue_length);

@@ -97,7 +97,7 @@ KEYS = {
     "neighbour_error": ("convoy/neighbour_error", ("vehicle", "stamp_s"),
                         ("rank", "range_error_m", "speed_error_mps")),
     "node_report": ("convoy/node_report", ("vehicle", "stamp_s"),
-                    ("x_m", "y_m", "heading_deg", "speed_mps", "mode")),
+                    ("x_m", "y_m", "heading_deg", "speed_mps", "role")),
     "task": ("convoy/task", ("task_id", "posted_s"),
              ("kind", "issuer", "laps", "speed_mps", "target", "target_x_m", "target_y_m")),
     "bid": ("convoy/bid", ("task_id", "bidder", "stamp_s"), ("cost_m",)),

@@ -23,23 +23,6 @@ constexpr double kCloseTurnSpeedMps = 0.2;
 
 }  // namespace
 
-const char* to_string(Role role) {
-  switch (role) {
-    case Role::kIdle: return "idle";
-    case Role::kLeader: return "leader";
-    case Role::kFollower: return "follower";
-    case Role::kReturning: return "returning";
-  }
-  return "unknown";
-}
-
-std::optional<Role> role_from_string(const std::string& text) {
-  for (Role r : {Role::kIdle, Role::kLeader, Role::kFollower, Role::kReturning}) {
-    if (text == to_string(r)) return r;
-  }
-  return std::nullopt;
-}
-
 Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
     : params_(params),
       fleet_(fleet),
@@ -90,7 +73,7 @@ void Agent::handle(const fleet::FleetMessage& message) {
     if (n->stamp_s < c.stamp_s) return;  // out of order
     c = helm::Contact{n->vehicle, n->x_m, n->y_m, n->heading_deg, n->speed_mps, n->stamp_s};
     // It left the convoy (a return command we may have missed): not a place to follow.
-    if (role_from_string(n->mode) == Role::kReturning) drop_from_chain(n->vehicle);
+    if (n->role == Role::kReturning) drop_from_chain(n->vehicle);
   } else if (const auto* t = std::get_if<fleet::Task>(&message)) {
     auction_.on_task(*t);
   } else if (const auto* b = std::get_if<fleet::Bid>(&message)) {
@@ -236,7 +219,7 @@ void Agent::publish_periodic(double now_s, const NavInput& nav) {
   if (now_s - last_node_report_s_ >= params_.node_report_period_s) {
     last_node_report_s_ = now_s;
     fleet_.publish(fleet::NodeReport{params_.name, nav.x_m, nav.y_m, nav.heading_deg, nav.speed_mps,
-                                     now_s, to_string(role_)});
+                                     now_s, role_});
   }
   if (status_due_ || now_s - last_status_s_ >= params_.status_period_s) {
     status_due_ = false;
@@ -244,7 +227,7 @@ void Agent::publish_periodic(double now_s, const NavInput& nav) {
     const behaviours::ConvoyFollowState& f = snapshot_.follow;
     fleet::ConvoyStatus s;
     s.vehicle = params_.name;
-    s.role = to_string(role_);
+    s.role = role_;
     s.target = snapshot_.target;
     s.rank = snapshot_.rank;
     s.queue_length = static_cast<int>(f.queue_length);

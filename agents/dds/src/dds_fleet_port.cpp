@@ -179,7 +179,11 @@ std::vector<fleet::FleetMessage> DdsFleetPort::take_inbox() {
         std::lock_guard<std::mutex> lock(report_listener_->mutex);
         report_listener_->writers[info.publication_handle] = report.vehicle();
       }
-      inbox.emplace_back(from_wire(report));
+      if (auto m = from_wire(report)) {
+        inbox.emplace_back(std::move(*m));
+      } else {
+        ++unknown;
+      }
     } else if (info.instance_state != fdds::ALIVE_INSTANCE_STATE) {
       convoy_idl::NodeReport key;
       if (report_r_->get_key_value(&key, info.instance_handle) == ReturnCode_t::RETCODE_OK) {

@@ -2,6 +2,30 @@
 
 namespace convoy::dds {
 
+namespace {
+
+convoy_idl::Role role_to_wire(fleet::Role role) {
+  switch (role) {
+    case fleet::Role::kIdle: return convoy_idl::ROLE_IDLE;
+    case fleet::Role::kLeader: return convoy_idl::ROLE_LEADER;
+    case fleet::Role::kFollower: return convoy_idl::ROLE_FOLLOWER;
+    case fleet::Role::kReturning: return convoy_idl::ROLE_RETURNING;
+  }
+  return convoy_idl::ROLE_IDLE;
+}
+
+std::optional<fleet::Role> role_from_wire(convoy_idl::Role role) {
+  switch (role) {
+    case convoy_idl::ROLE_IDLE: return fleet::Role::kIdle;
+    case convoy_idl::ROLE_LEADER: return fleet::Role::kLeader;
+    case convoy_idl::ROLE_FOLLOWER: return fleet::Role::kFollower;
+    case convoy_idl::ROLE_RETURNING: return fleet::Role::kReturning;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 convoy_idl::TrajectoryPoint to_wire(const fleet::TrajectoryPoint& m) {
   convoy_idl::TrajectoryPoint w;
   w.sender(m.sender);
@@ -46,13 +70,15 @@ convoy_idl::NodeReport to_wire(const fleet::NodeReport& m) {
   w.heading_deg(m.heading_deg);
   w.speed_mps(m.speed_mps);
   w.stamp_s(m.stamp_s);
-  w.mode(m.mode);
+  w.role(role_to_wire(m.role));
   return w;
 }
 
-fleet::NodeReport from_wire(const convoy_idl::NodeReport& w) {
+std::optional<fleet::NodeReport> from_wire(const convoy_idl::NodeReport& w) {
+  const std::optional<fleet::Role> role = role_from_wire(w.role());
+  if (!role) return std::nullopt;
   return fleet::NodeReport{w.vehicle(),   w.x_m(),     w.y_m(), w.heading_deg(),
-                           w.speed_mps(), w.stamp_s(), w.mode()};
+                           w.speed_mps(), w.stamp_s(), *role};
 }
 
 convoy_idl::Task to_wire(const fleet::Task& m) {
@@ -114,7 +140,7 @@ fleet::Bid from_wire(const convoy_idl::Bid& w) {
 convoy_idl::ConvoyStatus to_wire(const fleet::ConvoyStatus& m) {
   convoy_idl::ConvoyStatus w;
   w.vehicle(m.vehicle);
-  w.role(m.role);
+  w.role(role_to_wire(m.role));
   w.target(m.target);
   w.rank(m.rank);
   w.queue_length(m.queue_length);
@@ -155,7 +181,9 @@ std::optional<fleet::ConvoyStatus> from_wire(const convoy_idl::ConvoyStatus& w) 
   m.last_command_id = w.last_command_id();
   m.route_complete = w.route_complete();
   m.vehicle = w.vehicle();
-  m.role = w.role();
+  const std::optional<fleet::Role> role = role_from_wire(w.role());
+  if (!role) return std::nullopt;
+  m.role = *role;
   m.target = w.target();
   m.rank = w.rank();
   m.queue_length = w.queue_length();

@@ -97,9 +97,7 @@ std::size_t estimated_wire_bytes(const FleetMessage& message) {
       return 8 + m.sender.size() + m.recipient.size() + 4 + 8 + 6 * 8;
     }
     std::size_t operator()(const NeighbourError& m) const { return 4 + m.vehicle.size() + 4 + 24; }
-    std::size_t operator()(const NodeReport& m) const {
-      return 8 + m.vehicle.size() + m.mode.size() + 5 * 8;
-    }
+    std::size_t operator()(const NodeReport& m) const { return 8 + m.vehicle.size() + 4 + 5 * 8; }
     std::size_t operator()(const Task& m) const {
       std::size_t n = 32 + m.issuer.size() + m.target.size() + 16 * m.points.size();
       for (const auto& c : m.chain) n += 4 + c.size();
@@ -107,7 +105,7 @@ std::size_t estimated_wire_bytes(const FleetMessage& message) {
     }
     std::size_t operator()(const Bid& m) const { return 4 + 4 + m.bidder.size() + 16; }
     std::size_t operator()(const ConvoyStatus& m) const {
-      return 16 + m.vehicle.size() + m.role.size() + m.target.size() + m.behaviours.size() + 48;
+      return 16 + m.vehicle.size() + 4 + m.target.size() + m.behaviours.size() + 48;
     }
     std::size_t operator()(const GroundCommand&) const { return 12; }
   };

@@ -15,6 +15,23 @@ const char* kind_name(const FleetMessage& message) {
   return std::visit(Visitor{}, message);
 }
 
+const char* to_string(Role role) {
+  switch (role) {
+    case Role::kIdle: return "idle";
+    case Role::kLeader: return "leader";
+    case Role::kFollower: return "follower";
+    case Role::kReturning: return "returning";
+  }
+  return "unknown";
+}
+
+std::optional<Role> role_from_string(const std::string& text) {
+  for (Role r : {Role::kIdle, Role::kLeader, Role::kFollower, Role::kReturning}) {
+    if (text == to_string(r)) return r;
+  }
+  return std::nullopt;
+}
+
 const char* to_string(Activity activity) {
   switch (activity) {
     case Activity::kIdle: return "idle";

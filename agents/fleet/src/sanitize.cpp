@@ -110,8 +110,7 @@ bool sanitize(const FleetMessage& message, RejectCounters& counters) {
         return r(c.non_finite);
       }
       if (m.rank < 0 || m.rank > 1000 || m.queue_length < 0 || m.peers_heard < 0 ||
-          m.peers_heard > 100000 || m.behaviours.size() > 1000 || m.role.size() > 16 ||
-          !coordinate_ok(m.range_error_m)) {
+          m.peers_heard > 100000 || m.behaviours.size() > 1000 || !coordinate_ok(m.range_error_m)) {
         return r(c.out_of_range);
       }
       return true;

@@ -8,19 +8,26 @@
 
 namespace convoy::frontseat {
 
+const char* to_string(SpeedMode mode) {
+  switch (mode) {
+    case SpeedMode::kIncrementalPid: return "incremental_pid";
+    case SpeedMode::kSpeedFactor: return "speed_factor";
+  }
+  return "unknown";
+}
+
+bool from_string(std::string_view text, SpeedMode& out) {
+  for (SpeedMode m : {SpeedMode::kIncrementalPid, SpeedMode::kSpeedFactor}) {
+    if (text == to_string(m)) {
+      out = m;
+      return true;
+    }
+  }
+  return false;
+}
+
 void FrontseatParams::validate() const {
-  heading_pid.validate("frontseat.heading_pid");
-  speed_pid.validate("frontseat.speed_pid");
-  require_non_negative("frontseat.speed_factor_pct_per_mps", speed_factor_pct_per_mps);
-  require_positive("frontseat.max_rudder_deg", max_rudder_deg);
-  require_positive("frontseat.full_mix_rudder_deg", full_mix_rudder_deg);
-  require_in_range("frontseat.max_thrust_pct", max_thrust_pct, 0.0, 100.0);
-  require_non_negative("frontseat.min_speed_mps", min_speed_mps);
-  require_in_range("frontseat.pivot_forward_pct", pivot_forward_pct, 0.0, 100.0);
-  require_in_range("frontseat.pivot_reverse_pct", pivot_reverse_pct, 0.0, 100.0);
-  require_in_range("frontseat.pivot_done_deg", pivot_done_deg, 1.0, 90.0);
-  require_positive("frontseat.stale_timeout_s", stale_timeout_s);
-  require_positive("frontseat.control_period_s", control_period_s);
+  check_fields("frontseat", *this);
   if (control_period_s >= stale_timeout_s) {
     fail_config("frontseat.control_period_s", control_period_s,
                 "must be shorter than frontseat.stale_timeout_s");

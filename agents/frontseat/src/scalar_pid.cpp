@@ -9,13 +9,7 @@
 namespace convoy::frontseat {
 
 void PidGains::validate(const char* prefix) const {
-  const std::string p(prefix);
-  require_non_negative(p + ".kp", kp);
-  require_non_negative(p + ".ki", ki);
-  require_non_negative(p + ".kd", kd);
-  require_non_negative(p + ".integral_limit", integral_limit);
-  require_positive(p + ".output_limit", output_limit);
-  require_positive(p + ".max_gap_s", max_gap_s);
+  check_fields(prefix, *this);
 }
 
 ScalarPid::ScalarPid(const PidGains& gains) : gains_(gains) {

@@ -7,6 +7,8 @@
 
 #include <cstdint>
 
+#include "convoy/common/param_fields.h"
+
 namespace convoy {
 
 struct EnvironmentParams {
@@ -20,6 +22,18 @@ struct EnvironmentParams {
   double air_density_kg_m3 = 1.225;
   std::uint64_t seed = 1;
 
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("current_east_mps", s.current_east_mps, in_range(-5.0, 5.0));
+    v("current_north_mps", s.current_north_mps, in_range(-5.0, 5.0));
+    v("wind_mean_speed_mps", s.wind_mean_speed_mps, in_range(0.0, 40.0));
+    v("wind_from_deg", s.wind_from_deg, finite());
+    v("gust_speed_std_mps", s.gust_speed_std_mps, in_range(0.0, 20.0));
+    v("gust_direction_std_deg", s.gust_direction_std_deg, in_range(0.0, 180.0));
+    v("gust_time_constant_s", s.gust_time_constant_s, positive());
+    v("air_density_kg_m3", s.air_density_kg_m3, positive());
+    v("seed", s.seed);
+  }
   /// Throws convoy::ConfigError naming environment.<field> and the value of the first bad one.
   void validate() const;
 };

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "convoy/behaviours/params.h"
 #include "convoy/fleet/messages.h"
 #include "convoy_log.pb.h"
 
@@ -45,6 +46,11 @@ struct FleetLog {
   std::vector<LoggedMessage> messages;
   bool truncated = false;  ///< the file ended inside a record (a writer killed mid-write)
 };
+
+/// The policy a log header names: the typed field, else the text of an older log. Throws
+/// std::runtime_error naming the value when it names no policy.
+behaviours::Policy header_policy(const convoy::log::LogHeader& header);
+void set_header_policy(convoy::log::LogHeader& header, behaviours::Policy policy);
 
 /// Reads a whole log. A missing file, a file without a header or a corrupt record throws
 /// std::runtime_error naming the file and the record number; a last record cut short is

@@ -44,10 +44,9 @@ namespace convoy::agent {
 /// Own navigation from the vehicle bus (the helm's view of it, sim-time stamped).
 using NavInput = helm::OwnNav;
 
-enum class Role { kIdle, kLeader, kFollower, kReturning };
-const char* to_string(Role role);
-/// The role named by to_string(), if any.
-std::optional<Role> role_from_string(const std::string& text);
+/// The role the agent has and reports.
+using fleet::Role;
+using fleet::to_string;
 
 using fleet::RejectCounters;
 

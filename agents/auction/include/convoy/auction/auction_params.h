@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "convoy/common/param_fields.h"
+
 namespace convoy::auction {
 
 struct AuctionParams {
@@ -12,6 +14,13 @@ struct AuctionParams {
   /// The convoy's tail re-opens the convoy (a new "follow me" task) this long after its last
   /// task closed, so a vehicle that starts late, or comes free, can still join. 0: never.
   double reopen_period_s = 30.0;
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("bid_window_s", s.bid_window_s, in_range(0.1, 60.0));
+    v("rebid_period_s", s.rebid_period_s, positive());
+    v("turn_radius_m", s.turn_radius_m, in_range(0.1, 100.0));
+    v("reopen_period_s", s.reopen_period_s, in_range(0.0, 1e6));
+  }
   void validate(const std::string& prefix = "auction") const;
 };
 

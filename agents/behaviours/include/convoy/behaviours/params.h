@@ -5,9 +5,12 @@
 // from a mission file; the behaviours take them by value.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "convoy/common/point2.h"
+
+#include "convoy/common/param_fields.h"
 
 namespace convoy::behaviours {
 
@@ -21,6 +24,15 @@ struct WaypointParams {
   double slip_radius_m = 8.0;     ///< ... or inside this one once the range starts to grow
   double lead_distance_m = 6.0;   ///< steer at a point this far ahead on the track line
   double priority = 100.0;
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("laps", s.laps);
+    v("speed_mps", s.speed_mps, in_range(0.1, 2.0));
+    v("capture_radius_m", s.capture_radius_m, positive());
+    v("slip_radius_m", s.slip_radius_m, positive());
+    v("lead_distance_m", s.lead_distance_m, non_negative());
+    v("priority", s.priority, positive());
+  }
   void validate(const std::string& prefix = "waypoint") const;
 };
 
@@ -30,6 +42,8 @@ const char* to_string(Policy policy);
 /// The policy named by to_string() ("baseline", "pd", "pd_psc"). Throws convoy::ConfigError
 /// naming `key`, the text and the names allowed.
 Policy policy_from_string(const std::string& text, const std::string& key = "policy");
+/// Sets `out` to the policy named by to_string(); false if there is none.
+bool from_string(std::string_view text, Policy& out);
 
 struct ConvoyPdParams {
   double nominal_speed_mps = 1.2;  ///< u_n
@@ -82,6 +96,38 @@ struct ConvoyPdParams {
   /// the trail's growth (a U-turn's two ways differ by a few degrees). 0 = off.
   double join_turn_lead_m = 0.0;
   double priority = 200.0;
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("nominal_speed_mps", s.nominal_speed_mps, in_range(0.1, 2.0));
+    v("max_speed_mps", s.max_speed_mps, in_range(0.1, 2.0));
+    v("ideal_range_m", s.ideal_range_m, positive());
+    v("point_spacing_m", s.point_spacing_m, in_range(0.05, 50.0));
+    v("full_stop_range_m", s.full_stop_range_m, non_negative());
+    v("capture_range_m", s.capture_range_m, positive());
+    v("slip_range_m", s.slip_range_m, positive());
+    v("max_lag_m", s.max_lag_m, positive());
+    v("kp1", s.kp1, non_negative());
+    v("kp2", s.kp2, non_negative());
+    v("kd1", s.kd1, non_negative());
+    v("kd2", s.kd2, non_negative());
+    v("coupling", s.coupling);
+    v("coupling_case", s.coupling_case);
+    v("kpc_lead", s.kpc_lead, non_negative());
+    v("kdc_lead", s.kdc_lead, non_negative());
+    v("kpc_trail", s.kpc_trail, non_negative());
+    v("kdc_trail", s.kdc_trail, non_negative());
+    v("neighbour_timeout_s", s.neighbour_timeout_s, positive());
+    v("coupling_error_limit_m", s.coupling_error_limit_m, positive());
+    v("error_publish_period_s", s.error_publish_period_s, positive());
+    v("turn_rate_time_constant_s", s.turn_rate_time_constant_s, positive());
+    v("empty_queue_speed_fraction", s.empty_queue_speed_fraction, in_range(0.0, 1.0));
+    v("empty_queue_hold_range_m", s.empty_queue_hold_range_m, non_negative());
+    v("course_base_width_deg", s.course_base_width_deg, in_range(1.0, 180.0));
+    v("course_lookahead_m", s.course_lookahead_m, in_range(0.0, 50.0));
+    v("course_extension_chord_m", s.course_extension_chord_m, in_range(0.0, 50.0));
+    v("join_turn_lead_m", s.join_turn_lead_m, in_range(0.0, 100.0));
+    v("priority", s.priority, positive());
+  }
   void validate(const std::string& prefix = "convoy_pd") const;
 };
 
@@ -103,6 +149,24 @@ struct BaselineParams {
   double hold_range_m = 14.0;
   double course_base_width_deg = 180.0;
   double priority = 200.0;
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("full_stop_range_m", s.full_stop_range_m, non_negative());
+    v("slower_range_m", s.slower_range_m, positive());
+    v("ideal_range_m", s.ideal_range_m, positive());
+    v("faster_range_m", s.faster_range_m, positive());
+    v("full_lag_range_m", s.full_lag_range_m, positive());
+    v("lag_speed_delta_mps", s.lag_speed_delta_mps, non_negative());
+    v("lead_speed_window_s", s.lead_speed_window_s, positive());
+    v("inter_mark_range_m", s.inter_mark_range_m, positive());
+    v("capture_range_m", s.capture_range_m, positive());
+    v("slip_range_m", s.slip_range_m, positive());
+    v("tail_length_max_m", s.tail_length_max_m, positive());
+    v("max_speed_mps", s.max_speed_mps, in_range(0.1, 2.0));
+    v("hold_range_m", s.hold_range_m, non_negative());
+    v("course_base_width_deg", s.course_base_width_deg, in_range(1.0, 180.0));
+    v("priority", s.priority, positive());
+  }
   void validate(const std::string& prefix = "baseline") const;
 };
 
@@ -124,10 +188,26 @@ struct CollisionAvoidanceParams {
   double turn_rate_degps = 0.0;
   double contact_timeout_s = 5.0;  ///< contacts with older reports are ignored
   double priority = 200.0;
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("outer_range_m", s.outer_range_m, positive());
+    v("inner_range_m", s.inner_range_m, positive());
+    v("completed_range_m", s.completed_range_m, positive());
+    v("min_util_cpa_m", s.min_util_cpa_m, non_negative());
+    v("max_util_cpa_m", s.max_util_cpa_m, positive());
+    v("horizon_s", s.horizon_s, positive());
+    v("committed_time_s", s.committed_time_s, non_negative());
+    v("turn_rate_degps", s.turn_rate_degps, in_range(0.0, 360.0));
+    v("contact_timeout_s", s.contact_timeout_s, positive());
+    v("priority", s.priority, positive());
+  }
   void validate(const std::string& prefix = "collision_avoidance") const;
 };
 
 enum class OpRegionMode { kAllStop, kRecover };
+const char* to_string(OpRegionMode mode);  ///< "all_stop", "recover"
+/// Sets `out` to the mode named by to_string(); false if there is none.
+bool from_string(std::string_view text, OpRegionMode& out);
 
 struct OpRegionParams {
   std::vector<Point2> polygon;  ///< convex, either winding; empty = no operating region
@@ -141,6 +221,13 @@ struct OpRegionParams {
   /// beyond it the utility falls linearly to 0 at 180 deg off. 0 = a single peak at the way
   /// back. In [0, 90).
   double recover_course_tolerance_deg = 0.0;
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("mode", s.mode);
+    v("arm_on_entry", s.arm_on_entry);
+    v("priority", s.priority, positive());
+    v("recover_course_tolerance_deg", s.recover_course_tolerance_deg);
+  }
   void validate(const std::string& prefix = "op_region") const;
 };
 
@@ -199,6 +286,29 @@ struct SafetyGuardParams {
   double pivot_time_constant_s = 2.5;
   double pivot_max_speed_mps = 0.15;
   double pivot_done_deg = 10.0;
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("enabled", s.enabled);
+    v("clear_distance_m", s.clear_distance_m, positive());
+    v("escape_distance_m", s.escape_distance_m, positive());
+    v("escape_range_m", s.escape_range_m);
+    v("horizon_s", s.horizon_s, positive());
+    v("step_s", s.step_s, positive());
+    v("speed_time_constant_s", s.speed_time_constant_s, positive());
+    v("min_turn_radius_m", s.min_turn_radius_m, positive());
+    v("turn_radius_per_speed_s", s.turn_radius_per_speed_s, non_negative());
+    v("max_turn_rate_degps", s.max_turn_rate_degps, in_range(1e-3, 360.0));
+    v("turn_time_constant_s", s.turn_time_constant_s, non_negative());
+    v("speed_step_mps", s.speed_step_mps, positive());
+    v("creep_speed_mps", s.creep_speed_mps, non_negative());
+    v("course_step_deg", s.course_step_deg, in_range(0.1, 90.0));
+    v("contact_timeout_s", s.contact_timeout_s, positive());
+    v("pivot", s.pivot);
+    v("pivot_rate_degps", s.pivot_rate_degps, positive());
+    v("pivot_time_constant_s", s.pivot_time_constant_s, positive());
+    v("pivot_max_speed_mps", s.pivot_max_speed_mps, non_negative());
+    v("pivot_done_deg", s.pivot_done_deg, in_range(1.0, 90.0));
+  }
   void validate(const std::string& prefix = "safety_guard") const;  ///< ConfigError
 };
 

@@ -22,11 +22,12 @@ convoy_idl::GroundCommand to_wire(const fleet::GroundCommand& m, const std::stri
 
 fleet::TrajectoryPoint from_wire(const convoy_idl::TrajectoryPoint& w);
 fleet::NeighbourError from_wire(const convoy_idl::NeighbourError& w);
-fleet::NodeReport from_wire(const convoy_idl::NodeReport& w);
+/// Empty for a role this build does not know (the receiver drops and counts it).
+std::optional<fleet::NodeReport> from_wire(const convoy_idl::NodeReport& w);
 /// Unknown enum values map to a kind the receiver's sanitising rejects (see fleet::Task).
 fleet::Task from_wire(const convoy_idl::Task& w);
 fleet::Bid from_wire(const convoy_idl::Bid& w);
-/// Empty for an activity this build does not know (the receiver drops and counts it).
+/// Empty for a role or activity this build does not know (the receiver drops and counts it).
 std::optional<fleet::ConvoyStatus> from_wire(const convoy_idl::ConvoyStatus& w);
 /// Empty for a command kind this build does not know: never read as some other command.
 std::optional<fleet::GroundCommand> from_wire(const convoy_idl::GroundCommand& w);

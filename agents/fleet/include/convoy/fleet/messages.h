@@ -36,6 +36,17 @@ struct NeighbourError {
   double stamp_s = 0.0;
 };
 
+/// A vehicle's role in the convoy, as it reports it.
+enum class Role {
+  kIdle,       ///< no task: all-stop
+  kLeader,     ///< drives the route
+  kFollower,   ///< has a place in the convoy
+  kReturning,  ///< left the convoy on a return command
+};
+const char* to_string(Role role);
+/// The role named by to_string() ("idle", "leader", "follower", "returning"), if any.
+std::optional<Role> role_from_string(const std::string& text);
+
 struct NodeReport {
   std::string vehicle;
   double x_m = 0.0;
@@ -43,7 +54,7 @@ struct NodeReport {
   double heading_deg = 0.0;
   double speed_mps = 0.0;
   double stamp_s = 0.0;
-  std::string mode;  ///< idle, leader, follower
+  Role role = Role::kIdle;
 };
 
 enum class TaskKind { kWaypoint, kConvoy };
@@ -87,7 +98,7 @@ std::optional<Activity> activity_from_string(const std::string& text);
 /// What one vehicle says about its convoy state (ground station status and logs).
 struct ConvoyStatus {
   std::string vehicle;
-  std::string role;
+  Role role = Role::kIdle;
   std::string target;
   int rank = 0;
   int queue_length = 0;

@@ -18,9 +18,16 @@
 #include "convoy/frontseat/scalar_pid.h"
 #include "convoy/frontseat/thrust_mixer.h"
 
+#include <string_view>
+
+#include "convoy/common/param_fields.h"
+
 namespace convoy::frontseat {
 
 enum class SpeedMode { kIncrementalPid, kSpeedFactor };
+const char* to_string(SpeedMode mode);  ///< "incremental_pid", "speed_factor"
+/// Sets `out` to the mode named by to_string(); false if there is none.
+bool from_string(std::string_view text, SpeedMode& out);
 
 struct FrontseatParams {
   // M300 gains from the authors' missions.
@@ -58,6 +65,23 @@ struct FrontseatParams {
   double stale_timeout_s = 2.0;
   double control_period_s = 0.1;  ///< the rate update() is meant to be called at
 
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("heading_pid", s.heading_pid);
+    v("speed_pid", s.speed_pid);
+    v("speed_mode", s.speed_mode);
+    v("speed_factor_pct_per_mps", s.speed_factor_pct_per_mps, non_negative());
+    v("max_rudder_deg", s.max_rudder_deg, positive());
+    v("full_mix_rudder_deg", s.full_mix_rudder_deg, positive());
+    v("heading_derivative_on_measurement", s.heading_derivative_on_measurement);
+    v("max_thrust_pct", s.max_thrust_pct, in_range(0.0, 100.0));
+    v("min_speed_mps", s.min_speed_mps, non_negative());
+    v("pivot_forward_pct", s.pivot_forward_pct, in_range(0.0, 100.0));
+    v("pivot_reverse_pct", s.pivot_reverse_pct, in_range(0.0, 100.0));
+    v("pivot_done_deg", s.pivot_done_deg, in_range(1.0, 90.0));
+    v("stale_timeout_s", s.stale_timeout_s, positive());
+    v("control_period_s", s.control_period_s, positive());
+  }
   /// Throws convoy::ConfigError naming frontseat.<field> and the value.
   void validate() const;
 };

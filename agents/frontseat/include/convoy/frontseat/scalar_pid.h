@@ -12,6 +12,8 @@
 #include <array>
 #include <cstddef>
 
+#include "convoy/common/param_fields.h"
+
 namespace convoy::frontseat {
 
 struct PidGains {
@@ -22,6 +24,15 @@ struct PidGains {
   double output_limit = 100.0;  ///< bound on |out|
   double max_gap_s = 1.0;       ///< longer gaps between calls restart the controller
 
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("kp", s.kp, non_negative());
+    v("ki", s.ki, non_negative());
+    v("kd", s.kd, non_negative());
+    v("integral_limit", s.integral_limit, non_negative());
+    v("output_limit", s.output_limit, positive());
+    v("max_gap_s", s.max_gap_s, positive());
+  }
   /// Throws convoy::ConfigError naming prefix.<field> and the value.
   void validate(const char* prefix) const;
 };
