@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
       run_options.policy = convoy::behaviours::policy_from_string(policy, "--policy");
     const convoy::mission::MissionConfig m =
         convoy::mission::apply_options(convoy::mission::load_mission(mission_path), run_options);
+    for (const std::string& w : convoy::mission::ignored_field_warnings(m)) {
+      std::fprintf(stderr, "convoy_agent: %s\n", w.c_str());
+    }
     bool known = false;
     for (const auto& v : m.vehicles) known |= v.name == name;
     if (!known) {

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   int laps = 0;
   long long seed = -1;
   double loss = -1.0, latency = -1.0, wind = -1.0;
-  bool json = false, progress = false;
+  bool json = false, progress = false, schema = false;
   std::string out_dir;
   std::vector<std::string> commands;
   std::vector<std::string> kills;
@@ -75,6 +75,9 @@ int main(int argc, char** argv) {
                  "directory for CSV time series (tracks, range errors, every vehicle's "
                  "decisions) and plots");
   app.add_flag("--progress", progress, "progress bar on stderr");
+  app.add_flag("--schema", schema,
+               "print every mission-file parameter (field, what it sets, type, default, rule, "
+               "policies that use it) and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -82,6 +85,19 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "%s: %s\n", "convoy_bench", e.what());  // one line, not CLI11's two
     return 2;
+  }
+
+  if (schema) {
+    std::printf("%-44s %-40s %-7s %-10s %-16s %s\n", "field", "sets", "type", "default", "rule",
+                "used by");
+    for (const auto& f : convoy::mission::mission_schema()) {
+      std::string keys;
+      for (const auto& k : f.keys) keys += (keys.empty() ? "" : " ") + k;
+      std::printf("%-44s %-40s %-7s %-10s %-16s %s\n", f.field.c_str(), keys.c_str(),
+                  f.type.c_str(), f.default_value.c_str(), f.rule.empty() ? "-" : f.rule.c_str(),
+                  f.used_by.empty() ? "all" : f.used_by.c_str());
+    }
+    return 0;
   }
 
   try {
@@ -109,6 +125,11 @@ int main(int argc, char** argv) {
     nlohmann::json runs = nlohmann::json::array();
     for (Policy p : policies_of(policy)) {
       options.policy = p;
+      convoy::mission::MissionConfig run_mission = mission;
+      run_mission.policy = p;
+      for (const std::string& w : convoy::mission::ignored_field_warnings(run_mission)) {
+        std::fprintf(stderr, "%s\n", w.c_str());
+      }
       if (progress) {
         const std::string label = convoy::behaviours::to_string(p);
         options.progress = [label](double f) {

@@ -488,5 +488,80 @@ TEST(MissionErrors, MissingFileNamesPathAndReason) {
             kSourceDir + "/missions: cannot read: Is a directory");
 }
 
+// Convexity is a rule of the mission, checked at load with the file's line, not later when a
+// behaviour is built.
+TEST(MissionErrors, NonConvexOperatingRegionReportsItsLine) {
+  const std::string e =
+      parse_error(kBase + "policy: PD\n" + "op_region { polygon_points: \"0,0:10,0:2,2:0,10\" }\n");
+  EXPECT_THAT(e, StartsWith("m.pbtxt:6: op_region.polygon_points[2] = "));
+  EXPECT_THAT(e, HasSubstr("polygon must be convex"));
+  const std::string star =
+      parse_error(kBase + "op_region {\n  polygon_points: \"0,10:6,-8:-9.5,3:9.5,3:-6,-8\"\n}\n");
+  EXPECT_THAT(star, StartsWith("m.pbtxt:6: op_region.polygon_points"));
+  EXPECT_THAT(star, HasSubstr("polygon must wind once"));
+}
+
+TEST(MissionWarnings, FieldsThePolicyDoesNotUseAreNamedWithTheirLines) {
+  MissionConfig c = parse_mission(kBase +
+                                      "policy: BASELINE\n"
+                                      "gains {\n"
+                                      "  kp1: 0.2\n"
+                                      "  coupling: true\n"
+                                      "  kpc_trail: 0.05\n"
+                                      "}\n"
+                                      "baseline { ideal_range_m: 8 }\n"
+                                      "point_spacing_m: 2\n",
+                                  "m.pbtxt");
+  EXPECT_THAT(ignored_field_warnings(c),
+              ::testing::ElementsAre(
+                  "m.pbtxt:7: warning: gains.kp1 is not used by policy baseline (only by pd, "
+                  "pd_psc)",
+                  "m.pbtxt:8: warning: gains.coupling is ignored: the policy decides it (baseline)",
+                  "m.pbtxt:9: warning: gains.kpc_trail is not used by policy baseline (only by "
+                  "pd_psc)"));
+  c.policy = Policy::kPd;  // as --policy pd would make it
+  EXPECT_THAT(ignored_field_warnings(c),
+              ::testing::ElementsAre(
+                  "m.pbtxt:8: warning: gains.coupling is ignored: the policy decides it (pd)",
+                  "m.pbtxt:9: warning: gains.kpc_trail is not used by policy pd (only by pd_psc)",
+                  "m.pbtxt:11: warning: baseline.ideal_range_m is not used by policy pd (only by "
+                  "baseline)"));
+  c.policy = Policy::kPdPsc;
+  EXPECT_EQ(ignored_field_warnings(c).size(), 2u);  // coupling and the baseline range
+  EXPECT_TRUE(ignored_field_warnings(parse_mission(kBase, "m.pbtxt")).empty());
+}
+
+// The schema (idl/mission.proto) and the C++ parameters agree: every field sets parameters of
+// its type, and shows their C++ default and rule.
+TEST(MissionSchema, EveryFieldSetsParametersWithTheirDefaultsAndRules) {
+  const std::vector<SchemaField> schema = mission_schema();
+  ASSERT_GT(schema.size(), 80u);
+  const auto find = [&schema](const std::string& field) {
+    for (const SchemaField& f : schema) {
+      if (f.field == field) return f;
+    }
+    ADD_FAILURE() << field << " not in the schema";
+    return SchemaField{};
+  };
+  const SchemaField kp1 = find("gains.kp1");
+  EXPECT_EQ(kp1.keys, std::vector<std::string>{"convoy_pd.kp1"});
+  EXPECT_EQ(kp1.type, "double");
+  EXPECT_EQ(kp1.default_value, format_value(behaviours::ConvoyPdParams{}.kp1));
+  EXPECT_EQ(kp1.rule, ">= 0");
+  EXPECT_EQ(kp1.used_by, "pd pd_psc");
+  EXPECT_EQ(find("nominal_speed_mps").keys,
+            (std::vector<std::string>{"waypoint.speed_mps", "convoy_pd.nominal_speed_mps"}));
+  EXPECT_EQ(find("frontseat.heading_kp").keys,
+            std::vector<std::string>{"frontseat.heading_pid.kp"});
+  EXPECT_EQ(find("policy").default_value, "pd_psc");
+  EXPECT_EQ(find("comms.drop_fraction").rule, "finite");
+  EXPECT_EQ(find("environment.gust_direction_std_deg").rule, "in [0, 180]");
+  for (const SchemaField& f : schema) {
+    EXPECT_NE(f.field, "vehicle");  // structure, read by the loader itself
+    EXPECT_NE(f.field, "circuit_points");
+    EXPECT_FALSE(f.keys.empty()) << f.field;
+  }
+}
+
 }  // namespace
 }  // namespace convoy::mission

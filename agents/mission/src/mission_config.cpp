@@ -59,6 +59,29 @@ void validate_vehicles(const std::vector<VehicleStart>& vehicles) {
 
 }  // namespace
 
+std::vector<std::string> ignored_field_warnings(const MissionConfig& m) {
+  std::vector<std::string> out;
+  const std::string policy = behaviours::to_string(m.policy);
+  for (const PolicyScopedField& f : m.policy_scoped) {
+    if (f.used_by.empty()) {
+      out.push_back(f.where + ": warning: " + f.field + " is ignored: the policy decides it (" +
+                    policy + ")");
+      continue;
+    }
+    bool used = false;
+    std::string users;
+    for (behaviours::Policy p : f.used_by) {
+      used = used || p == m.policy;
+      users += (users.empty() ? "" : ", ") + std::string(behaviours::to_string(p));
+    }
+    if (!used) {
+      out.push_back(f.where + ": warning: " + f.field + " is not used by policy " + policy +
+                    " (only by " + users + ")");
+    }
+  }
+  return out;
+}
+
 void MissionConfig::validate() const {
   validate_vehicles(vehicles);
   waypoint.validate();

@@ -3,16 +3,22 @@
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 
+#include "convoy/common/param_fields.h"
 #include "convoy/common/validation.h"
 #include "mission.pb.h"
 
@@ -74,54 +80,15 @@ class FirstErrorCollector final : public google::protobuf::io::ErrorCollector {
   std::string error_;
 };
 
-// Config-struct keys (as validate() names them) whose mission-file field has another name.
-// Keys not listed are the same in both (environment.*, comms.*, baseline.*, ...).
+// Config keys of structure (not parameters) whose mission-file field has another name.
 struct KeyRename {
   std::string_view config_key;
   std::string_view file_key;
 };
 
-constexpr KeyRename kKeyRenames[] = {
+constexpr KeyRename kStructureRenames[] = {
     {"vehicles", "vehicle"},
     {"waypoint.points", "circuit"},
-    {"waypoint.laps", "laps"},
-    {"waypoint.speed_mps", "nominal_speed_mps"},
-    {"convoy_pd.nominal_speed_mps", "nominal_speed_mps"},
-    {"convoy_pd.max_speed_mps", "max_speed_mps"},
-    {"convoy_pd.ideal_range_m", "ideal_range_m"},
-    {"convoy_pd.point_spacing_m", "point_spacing_m"},
-    {"convoy_pd.full_stop_range_m", "full_stop_range_m"},
-    {"convoy_pd.capture_range_m", "capture_range_m"},
-    {"convoy_pd.slip_range_m", "slip_range_m"},
-    {"convoy_pd.max_lag_m", "max_lag_m"},
-    {"convoy_pd.kp1", "gains.kp1"},
-    {"convoy_pd.kp2", "gains.kp2"},
-    {"convoy_pd.kd1", "gains.kd1"},
-    {"convoy_pd.kd2", "gains.kd2"},
-    {"convoy_pd.coupling_case", "gains.coupling_case"},
-    {"convoy_pd.kpc_lead", "gains.kpc_lead"},
-    {"convoy_pd.kdc_lead", "gains.kdc_lead"},
-    {"convoy_pd.kpc_trail", "gains.kpc_trail"},
-    {"convoy_pd.kdc_trail", "gains.kdc_trail"},
-    {"convoy_pd.neighbour_timeout_s", "gains.neighbour_timeout_s"},
-    {"convoy_pd.error_publish_period_s", "gains.error_publish_period_s"},
-    {"convoy_pd.turn_rate_time_constant_s", "turn_rate_time_constant_s"},
-    {"convoy_pd.empty_queue_speed_fraction", "empty_queue_speed_fraction"},
-    {"convoy_pd.course_base_width_deg", "convoy_course_base_width_deg"},
-    {"convoy_pd.course_lookahead_m", "course_lookahead_m"},
-    {"convoy_pd.course_extension_chord_m", "course_extension_chord_m"},
-    {"convoy_pd.join_turn_lead_m", "join_turn_lead_m"},
-    {"convoy_pd.empty_queue_hold_range_m", "empty_queue_hold_range_m"},
-    {"convoy_pd.coupling_error_limit_m", "gains.coupling_error_limit_m"},
-    {"frontseat.heading_pid.kp", "frontseat.heading_kp"},
-    {"frontseat.heading_pid.ki", "frontseat.heading_ki"},
-    {"frontseat.heading_pid.kd", "frontseat.heading_kd"},
-    {"frontseat.heading_pid.integral_limit", "frontseat.heading_integral_limit"},
-    {"frontseat.speed_pid.kp", "frontseat.speed_kp"},
-    {"frontseat.speed_pid.ki", "frontseat.speed_ki"},
-    {"frontseat.speed_pid.kd", "frontseat.speed_kd"},
-    {"frontseat.speed_pid.integral_limit", "frontseat.speed_integral_limit"},
-    {"convoy_pd.priority", "convoy_priority"},
 };
 
 // key is prefix, or prefix followed by a ".field" or "[index]" component.
@@ -165,136 +132,218 @@ void record_lines(const Message& message, const TextFormat::ParseInfoTree& tree,
   }
 }
 
-void read_waypoint(const pb::Waypoint& in, behaviours::WaypointParams& out) {
-  if (in.has_capture_radius_m()) out.capture_radius_m = in.capture_radius_m();
-  if (in.has_slip_radius_m()) out.slip_radius_m = in.slip_radius_m();
-  if (in.has_lead_distance_m()) out.lead_distance_m = in.lead_distance_m();
-  if (in.has_priority()) out.priority = in.priority();
+// One MissionConfig parameter, bound to a config being filled: sets it from a field of the
+// parsed file, or shows its value (the schema's default).
+struct Param {
+  bool (*accepts)(const FieldDescriptor*) = nullptr;
+  std::function<std::string(const Message&, const FieldDescriptor*)> set;  ///< "" or the rule
+  std::function<std::string()> show;
+  FieldRule rule;
+  const char* type = "";
+};
+
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
 }
 
-void read_convoy_pd(const pb::Mission& in, behaviours::ConvoyPdParams& out) {
-  if (in.has_nominal_speed_mps()) out.nominal_speed_mps = in.nominal_speed_mps();
-  if (in.has_ideal_range_m()) out.ideal_range_m = in.ideal_range_m();
-  if (in.has_point_spacing_m()) out.point_spacing_m = in.point_spacing_m();
-  if (in.has_capture_range_m()) out.capture_range_m = in.capture_range_m();
-  if (in.has_slip_range_m()) out.slip_range_m = in.slip_range_m();
-  if (in.has_max_lag_m()) out.max_lag_m = in.max_lag_m();
-  if (in.has_max_speed_mps()) out.max_speed_mps = in.max_speed_mps();
-  if (in.has_full_stop_range_m()) out.full_stop_range_m = in.full_stop_range_m();
-  if (in.has_turn_rate_time_constant_s()) {
-    out.turn_rate_time_constant_s = in.turn_rate_time_constant_s();
+// "must be A, B or C": the enum's values, those named *_UNSPECIFIED (never valid) left out.
+std::string allowed_values(const google::protobuf::EnumDescriptor* e) {
+  std::vector<std::string> names;
+  for (int i = 0; i < e->value_count(); ++i) {
+    const std::string& n = e->value(i)->name();
+    if (!n.ends_with("_UNSPECIFIED")) names.push_back(n);
   }
-  if (in.has_empty_queue_speed_fraction()) {
-    out.empty_queue_speed_fraction = in.empty_queue_speed_fraction();
+  std::string out = "must be ";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
+    out += names[i];
   }
-  if (in.has_convoy_course_base_width_deg()) {
-    out.course_base_width_deg = in.convoy_course_base_width_deg();
-  }
-  if (in.has_convoy_priority()) out.priority = in.convoy_priority();
-  if (in.has_course_lookahead_m()) out.course_lookahead_m = in.course_lookahead_m();
-  if (in.has_course_extension_chord_m()) {
-    out.course_extension_chord_m = in.course_extension_chord_m();
-  }
-  if (in.has_empty_queue_hold_range_m()) {
-    out.empty_queue_hold_range_m = in.empty_queue_hold_range_m();
-  }
-  if (in.has_join_turn_lead_m()) out.join_turn_lead_m = in.join_turn_lead_m();
-
-  const pb::Gains& g = in.gains();
-  if (g.has_kp1()) out.kp1 = g.kp1();
-  if (g.has_kp2()) out.kp2 = g.kp2();
-  if (g.has_kd1()) out.kd1 = g.kd1();
-  if (g.has_kd2()) out.kd2 = g.kd2();
-  if (g.has_coupling()) out.coupling = g.coupling();
-  if (g.has_coupling_case()) out.coupling_case = g.coupling_case();
-  if (g.has_kpc_lead()) out.kpc_lead = g.kpc_lead();
-  if (g.has_kdc_lead()) out.kdc_lead = g.kdc_lead();
-  if (g.has_kpc_trail()) out.kpc_trail = g.kpc_trail();
-  if (g.has_kdc_trail()) out.kdc_trail = g.kdc_trail();
-  if (g.has_coupling_error_limit_m()) out.coupling_error_limit_m = g.coupling_error_limit_m();
-  if (g.has_neighbour_timeout_s()) out.neighbour_timeout_s = g.neighbour_timeout_s();
-  if (g.has_error_publish_period_s()) out.error_publish_period_s = g.error_publish_period_s();
+  return out;
 }
 
-void read_baseline(const pb::Baseline& in, behaviours::BaselineParams& out) {
-  if (in.has_hold_range_m()) out.hold_range_m = in.hold_range_m();
-  if (in.has_full_stop_range_m()) out.full_stop_range_m = in.full_stop_range_m();
-  if (in.has_slower_range_m()) out.slower_range_m = in.slower_range_m();
-  if (in.has_ideal_range_m()) out.ideal_range_m = in.ideal_range_m();
-  if (in.has_faster_range_m()) out.faster_range_m = in.faster_range_m();
-  if (in.has_full_lag_range_m()) out.full_lag_range_m = in.full_lag_range_m();
-  if (in.has_lag_speed_delta_mps()) out.lag_speed_delta_mps = in.lag_speed_delta_mps();
-  if (in.has_lead_speed_window_s()) out.lead_speed_window_s = in.lead_speed_window_s();
-  if (in.has_inter_mark_range_m()) out.inter_mark_range_m = in.inter_mark_range_m();
-  if (in.has_capture_range_m()) out.capture_range_m = in.capture_range_m();
-  if (in.has_slip_range_m()) out.slip_range_m = in.slip_range_m();
-  if (in.has_tail_length_max_m()) out.tail_length_max_m = in.tail_length_max_m();
-  if (in.has_max_speed_mps()) out.max_speed_mps = in.max_speed_mps();
-  if (in.has_course_base_width_deg()) out.course_base_width_deg = in.course_base_width_deg();
-  if (in.has_priority()) out.priority = in.priority();
-}
-
-void read_collision_avoidance(const pb::CollisionAvoidance& in,
-                              behaviours::CollisionAvoidanceParams& out) {
-  if (in.has_outer_range_m()) out.outer_range_m = in.outer_range_m();
-  if (in.has_inner_range_m()) out.inner_range_m = in.inner_range_m();
-  if (in.has_completed_range_m()) out.completed_range_m = in.completed_range_m();
-  if (in.has_min_util_cpa_m()) out.min_util_cpa_m = in.min_util_cpa_m();
-  if (in.has_max_util_cpa_m()) out.max_util_cpa_m = in.max_util_cpa_m();
-  if (in.has_horizon_s()) out.horizon_s = in.horizon_s();
-  if (in.has_contact_timeout_s()) out.contact_timeout_s = in.contact_timeout_s();
-  if (in.has_priority()) out.priority = in.priority();
-  if (in.has_committed_time_s()) out.committed_time_s = in.committed_time_s();
-  if (in.has_turn_rate_degps()) out.turn_rate_degps = in.turn_rate_degps();
-}
-
-void read_environment(const pb::Environment& in, EnvironmentParams& out) {
-  if (in.has_current_east_mps()) out.current_east_mps = in.current_east_mps();
-  if (in.has_current_north_mps()) out.current_north_mps = in.current_north_mps();
-  if (in.has_wind_mean_speed_mps()) out.wind_mean_speed_mps = in.wind_mean_speed_mps();
-  if (in.has_wind_from_deg()) out.wind_from_deg = in.wind_from_deg();
-  if (in.has_gust_speed_std_mps()) out.gust_speed_std_mps = in.gust_speed_std_mps();
-  if (in.has_gust_direction_std_deg()) out.gust_direction_std_deg = in.gust_direction_std_deg();
-  if (in.has_gust_time_constant_s()) out.gust_time_constant_s = in.gust_time_constant_s();
-  if (in.has_air_density_kg_m3()) out.air_density_kg_m3 = in.air_density_kg_m3();
-}
-
-void read_comms(const pb::Comms& in, fleet::CommsParams& out) {
-  if (in.has_drop_fraction()) out.drop_fraction = in.drop_fraction();
-  if (in.has_latency_s()) out.latency_s = in.latency_s();
-  if (in.has_range_m()) out.range_m = in.range_m();
-  if (in.has_critical_range_m()) out.critical_range_m = in.critical_range_m();
-}
-
-void read_frontseat(const pb::Frontseat& in, frontseat::FrontseatParams& out) {
-  if (in.has_heading_kp()) out.heading_pid.kp = in.heading_kp();
-  if (in.has_heading_ki()) out.heading_pid.ki = in.heading_ki();
-  if (in.has_heading_kd()) out.heading_pid.kd = in.heading_kd();
-  if (in.has_heading_integral_limit()) out.heading_pid.integral_limit = in.heading_integral_limit();
-  if (in.has_speed_kp()) out.speed_pid.kp = in.speed_kp();
-  if (in.has_speed_ki()) out.speed_pid.ki = in.speed_ki();
-  if (in.has_speed_kd()) out.speed_pid.kd = in.speed_kd();
-  if (in.has_speed_integral_limit()) out.speed_pid.integral_limit = in.speed_integral_limit();
-  if (in.has_speed_mode()) {
-    out.speed_mode = in.speed_mode() == pb::Frontseat::SPEED_FACTOR
-                         ? frontseat::SpeedMode::kSpeedFactor
-                         : frontseat::SpeedMode::kIncrementalPid;
+template <class T>
+Param make_param(T& member, FieldRule rule) {
+  using FD = FieldDescriptor;
+  Param p;
+  p.rule = rule;
+  if constexpr (std::is_same_v<T, double>) {
+    p.type = "double";
+    p.accepts = [](const FD* f) { return f->cpp_type() == FD::CPPTYPE_DOUBLE; };
+    p.set = [&member](const Message& m, const FD* f) {
+      member = m.GetReflection()->GetDouble(m, f);
+      return std::string();
+    };
+    p.show = [&member] { return format_value(member); };
+  } else if constexpr (std::is_same_v<T, int>) {
+    p.type = "int32";
+    p.accepts = [](const FD* f) { return f->cpp_type() == FD::CPPTYPE_INT32; };
+    p.set = [&member](const Message& m, const FD* f) {
+      member = m.GetReflection()->GetInt32(m, f);
+      return std::string();
+    };
+    p.show = [&member] { return std::to_string(member); };
+  } else if constexpr (std::is_same_v<T, bool>) {
+    p.type = "bool";
+    p.accepts = [](const FD* f) { return f->cpp_type() == FD::CPPTYPE_BOOL; };
+    p.set = [&member](const Message& m, const FD* f) {
+      member = m.GetReflection()->GetBool(m, f);
+      return std::string();
+    };
+    p.show = [&member] { return std::string(member ? "true" : "false"); };
+  } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+    p.type = "uint64";
+    p.accepts = [](const FD* f) { return f->cpp_type() == FD::CPPTYPE_UINT64; };
+    p.set = [&member](const Message& m, const FD* f) {
+      member = m.GetReflection()->GetUInt64(m, f);
+      return std::string();
+    };
+    p.show = [&member] { return std::to_string(member); };
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    p.type = "string";
+    p.accepts = [](const FD* f) { return f->cpp_type() == FD::CPPTYPE_STRING; };
+    p.set = [&member](const Message& m, const FD* f) {
+      member = m.GetReflection()->GetString(m, f);
+      return std::string();
+    };
+    p.show = [&member] { return quote_value(member); };
+  } else if constexpr (std::is_enum_v<T>) {
+    p.type = "enum";
+    p.accepts = [](const FD* f) { return f->cpp_type() == FD::CPPTYPE_ENUM; };
+    p.set = [&member](const Message& m, const FD* f) {
+      const auto* v = f->enum_type()->FindValueByNumber(m.GetReflection()->GetEnumValue(m, f));
+      if (v == nullptr || v->name().ends_with("_UNSPECIFIED") ||
+          !from_string(lower(v->name()), member)) {
+        return allowed_values(f->enum_type());
+      }
+      return std::string();
+    };
+    p.show = [&member] { return std::string(to_string(member)); };
+  } else {
+    static_assert(sizeof(T) == 0, "a parameter type the mission loader cannot read");
   }
-  if (in.has_speed_factor_pct_per_mps()) {
-    out.speed_factor_pct_per_mps = in.speed_factor_pct_per_mps();
+  return p;
+}
+
+// Binds every parameter of a config (its fields(), recursively) by key.
+class Binder {
+ public:
+  Binder(std::map<std::string, Param>& out, std::string prefix)
+      : out_(out), prefix_(std::move(prefix)) {}
+
+  template <class T>
+  void operator()(const char* name, T& member, FieldRule rule = {}) {
+    const std::string key = prefix_.empty() ? std::string(name) : prefix_ + "." + name;
+    if constexpr (HasFields<T>) {
+      T::fields(member, Binder(out_, key));
+    } else {
+      out_[key] = make_param(member, rule);
+    }
   }
-  if (in.has_max_rudder_deg()) out.max_rudder_deg = in.max_rudder_deg();
-  if (in.has_full_mix_rudder_deg()) out.full_mix_rudder_deg = in.full_mix_rudder_deg();
-  if (in.has_heading_derivative_on_measurement()) {
-    out.heading_derivative_on_measurement = in.heading_derivative_on_measurement();
+
+ private:
+  std::map<std::string, Param>& out_;
+  std::string prefix_;
+};
+
+std::map<std::string, Param> bind(MissionConfig& cfg) {
+  std::map<std::string, Param> params;
+  MissionConfig::fields(cfg, Binder(params, ""));
+  return params;
+}
+
+// The schema's word on one field of mission.proto.
+std::vector<std::string> keys_of(const FieldDescriptor* f, const std::string& path) {
+  const google::protobuf::FieldOptions& o = f->options();
+  std::vector<std::string> keys;
+  for (int i = 0; i < o.ExtensionSize(pb::key); ++i) keys.push_back(o.GetExtension(pb::key, i));
+  if (keys.empty()) keys.push_back(path);
+  return keys;
+}
+
+std::string used_by_of(const FieldDescriptor* f) {
+  const std::string& own = f->options().GetExtension(pb::used_by);
+  if (!own.empty()) return own;
+  return f->containing_type()->options().GetExtension(pb::group_used_by);
+}
+
+bool structural(const FieldDescriptor* f) {
+  return f->options().GetExtension(pb::structural);
+}
+
+// Calls visit(field, path) for every parameter field of the schema (not structure), through
+// nested messages.
+template <class Visit>
+void for_each_schema_field(const google::protobuf::Descriptor* d, const std::string& prefix,
+                           Visit&& visit) {
+  for (int i = 0; i < d->field_count(); ++i) {
+    const FieldDescriptor* f = d->field(i);
+    if (structural(f)) continue;
+    const std::string path = prefix + f->name();
+    if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+      for_each_schema_field(f->message_type(), path + ".", visit);
+    } else {
+      visit(f, path);
+    }
   }
 }
 
-void read_auction(const pb::Auction& in, auction::AuctionParams& out) {
-  if (in.has_bid_window_s()) out.bid_window_s = in.bid_window_s();
-  if (in.has_rebid_period_s()) out.rebid_period_s = in.rebid_period_s();
-  if (in.has_turn_radius_m()) out.turn_radius_m = in.turn_radius_m();
-  if (in.has_reopen_period_s()) out.reopen_period_s = in.reopen_period_s();
+// Checks the schema against the C++ parameters once: every field sets parameters that exist,
+// of its type. A mismatch is a bug of this build, not of a mission file.
+void check_schema(const std::map<std::string, Param>& params) {
+  for_each_schema_field(
+      pb::Mission::descriptor(), "", [&](const FieldDescriptor* f, const std::string& path) {
+        if (f->is_repeated()) {
+          throw std::logic_error("mission.proto: " + path + ": a repeated parameter field");
+        }
+        for (const std::string& key : keys_of(f, path)) {
+          const auto it = params.find(key);
+          if (it == params.end()) {
+            throw std::logic_error("mission.proto: " + path + " sets " + key +
+                                   ", which MissionConfig::fields() does not list");
+          }
+          if (!it->second.accepts(f)) {
+            throw std::logic_error("mission.proto: " + path + " (" + f->type_name() +
+                                   ") cannot set " + key + " (" + it->second.type + ")");
+          }
+        }
+      });
+}
+
+// The text of a set scalar field's value, for error messages.
+std::string value_text(const Message& m, const FieldDescriptor* f) {
+  const google::protobuf::Reflection* r = m.GetReflection();
+  switch (f->cpp_type()) {
+    case FieldDescriptor::CPPTYPE_DOUBLE: return format_value(r->GetDouble(m, f));
+    case FieldDescriptor::CPPTYPE_INT32: return std::to_string(r->GetInt32(m, f));
+    case FieldDescriptor::CPPTYPE_UINT64: return std::to_string(r->GetUInt64(m, f));
+    case FieldDescriptor::CPPTYPE_BOOL: return r->GetBool(m, f) ? "true" : "false";
+    case FieldDescriptor::CPPTYPE_STRING: return quote_value(r->GetString(m, f));
+    case FieldDescriptor::CPPTYPE_ENUM: {
+      const int number = r->GetEnumValue(m, f);
+      const auto* v = f->enum_type()->FindValueByNumber(number);
+      return v == nullptr ? std::to_string(number) : v->name();
+    }
+    default: return "?";
+  }
+}
+
+std::vector<behaviours::Policy> parse_policies(const std::string& text) {
+  std::vector<behaviours::Policy> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find(' ', start), text.size());
+    const std::string word = text.substr(start, end - start);
+    behaviours::Policy p{};
+    if (!word.empty() && word != "none") {
+      if (!from_string(word, p)) {
+        throw std::logic_error("mission.proto: used_by names no policy: " + word);
+      }
+      out.push_back(p);
+    }
+    start = end + 1;
+  }
+  return out;
 }
 
 // Turns a parsed mission file into a validated MissionConfig; every error names the file and,
@@ -308,7 +357,11 @@ class MissionReader {
 
   MissionConfig read() const {
     MissionConfig cfg;
-    if (file_.has_name()) cfg.name = file_.name();
+    std::map<std::string, Param> params = bind(cfg);
+    static const bool checked = (check_schema(params), true);
+    (void)checked;
+    read_parameters(file_, "", params, cfg);
+
     for (const pb::Vehicle& v : file_.vehicle()) {
       VehicleStart start;
       if (v.has_name()) start.name = v.name();
@@ -319,37 +372,12 @@ class MissionReader {
       if (v.has_home()) start.home = Point2{v.home().x_m(), v.home().y_m()};
       cfg.vehicles.push_back(start);
     }
-
     cfg.waypoint.points = read_points(file_.circuit(), file_.has_circuit_points(),
                                       file_.circuit_points(), "circuit", "circuit_points");
-    if (file_.has_laps()) cfg.waypoint.laps = file_.laps();
-    if (file_.has_nominal_speed_mps()) cfg.waypoint.speed_mps = file_.nominal_speed_mps();
-    read_waypoint(file_.waypoint(), cfg.waypoint);
-
-    if (file_.has_policy()) cfg.policy = read_policy();
-    read_convoy_pd(file_, cfg.convoy_pd);
-    read_baseline(file_.baseline(), cfg.baseline);
-    read_collision_avoidance(file_.collision_avoidance(), cfg.collision_avoidance);
-
     const pb::OpRegion& region = file_.op_region();
     cfg.op_region.polygon =
         read_points(region.polygon(), region.has_polygon_points(), region.polygon_points(),
                     "op_region.polygon", "op_region.polygon_points");
-    if (region.has_mode()) cfg.op_region.mode = read_mode(region.mode());
-    if (region.has_priority()) cfg.op_region.priority = region.priority();
-    if (region.has_recover_course_tolerance_deg()) {
-      cfg.op_region.recover_course_tolerance_deg = region.recover_course_tolerance_deg();
-    }
-
-    read_environment(file_.environment(), cfg.environment);
-    read_comms(file_.comms(), cfg.comms);
-    read_auction(file_.auction(), cfg.auction);
-    read_frontseat(file_.frontseat(), cfg.frontseat);
-
-    if (file_.has_control_period_s()) cfg.control_period_s = file_.control_period_s();
-    if (file_.has_task_time_s()) cfg.task_time_s = file_.task_time_s();
-    if (file_.has_duration_s()) cfg.duration_s = file_.duration_s();
-    if (file_.has_seed()) cfg.seed = file_.seed();
     cfg.environment.seed = cfg.seed;
 
     try {
@@ -385,48 +413,68 @@ class MissionReader {
     return points;
   }
 
-  behaviours::Policy read_policy() const {
-    switch (file_.policy()) {
-      case pb::Mission::BASELINE: return behaviours::Policy::kBaseline;
-      case pb::Mission::PD: return behaviours::Policy::kPd;
-      case pb::Mission::PD_PSC: return behaviours::Policy::kPdPsc;
-      default: break;
+  // Every parameter field set in `message` (path prefix `prefix`), generically: each sets the
+  // parameters its schema keys name.
+  void read_parameters(const Message& message, const std::string& prefix,
+                       std::map<std::string, Param>& params, MissionConfig& cfg) const {
+    const google::protobuf::Reflection* r = message.GetReflection();
+    std::vector<const FieldDescriptor*> fields;
+    r->ListFields(message, &fields);
+    for (const FieldDescriptor* f : fields) {
+      if (structural(f)) continue;
+      const std::string path = prefix + f->name();
+      if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+        read_parameters(r->GetMessage(message, f), path + ".", params, cfg);
+        continue;
+      }
+      for (const std::string& key : keys_of(f, path)) {
+        const std::string rule = params.at(key).set(message, f);
+        if (!rule.empty()) fail_at(path, path + " = " + value_text(message, f) + ": " + rule);
+      }
+      const std::string used_by = used_by_of(f);
+      if (!used_by.empty()) {
+        std::string where = source_;
+        if (const int line = line_of(path); line > 0) {
+          where += ':';  // (one append at a time: GCC 12 warns wrongly of "...:" + to_string)
+          where += std::to_string(line);
+        }
+        cfg.policy_scoped.push_back({where, path, parse_policies(used_by)});
+      }
     }
-    fail_at("policy",
-            "policy = " + enum_text(pb::Mission::Policy_Name(file_.policy()), file_.policy()) +
-                ": must be BASELINE, PD or PD_PSC");
-  }
-
-  behaviours::OpRegionMode read_mode(pb::OpRegion::Mode mode) const {
-    switch (mode) {
-      case pb::OpRegion::ALL_STOP: return behaviours::OpRegionMode::kAllStop;
-      case pb::OpRegion::RECOVER: return behaviours::OpRegionMode::kRecover;
-      default: break;
-    }
-    fail_at("op_region.mode", "op_region.mode = " + enum_text(pb::OpRegion::Mode_Name(mode), mode) +
-                                  ": must be ALL_STOP or RECOVER");
-  }
-
-  static std::string enum_text(const std::string& name, int value) {
-    return name.empty() ? std::to_string(value) : name;
   }
 
   // The mission-file field a config key (as validate() names it) came from.
   std::string file_key_for(std::string_view config_key) const {
+    // A point of a point string: the string, and which point ("[2]") where the key says.
+    const auto point_of = [&config_key](std::string_view prefix, std::string name) {
+      const std::string_view rest = config_key.substr(prefix.size());
+      if (rest.starts_with('[')) name += rest.substr(0, rest.find(']') + 1);
+      return name;
+    };
     if (file_.has_circuit_points() && has_component_prefix(config_key, "waypoint.points")) {
-      return "circuit_points";
+      return point_of("waypoint.points", "circuit_points");
     }
     if (file_.op_region().has_polygon_points() &&
         has_component_prefix(config_key, "op_region.polygon")) {
-      return "op_region.polygon_points";
+      return point_of("op_region.polygon", "op_region.polygon_points");
     }
-    for (const KeyRename& rename : kKeyRenames) {
+    for (const KeyRename& rename : kStructureRenames) {
       if (has_component_prefix(config_key, rename.config_key)) {
         return std::string(rename.file_key) +
                std::string(config_key.substr(rename.config_key.size()));
       }
     }
-    return std::string(config_key);
+    // The schema's field that sets this key (the one set in the file, if several do).
+    std::string found;
+    for_each_schema_field(pb::Mission::descriptor(), "",
+                          [&](const FieldDescriptor* f, const std::string& path) {
+                            for (const std::string& key : keys_of(f, path)) {
+                              if (key == config_key && (found.empty() || line_of(path) > 0)) {
+                                found = path;
+                              }
+                            }
+                          });
+    return found.empty() ? std::string(config_key) : found;
   }
 
   // The line of file_key, else of its closest enclosing field in the file; 0 if none.
@@ -494,6 +542,26 @@ std::vector<Point2> parse_point_string(const std::string& text, const std::strin
     rest.remove_prefix(colon + 1);
   }
   return points;
+}
+
+std::vector<SchemaField> mission_schema() {
+  MissionConfig defaults;
+  const std::map<std::string, Param> params = bind(defaults);
+  check_schema(params);
+  std::vector<SchemaField> out;
+  for_each_schema_field(pb::Mission::descriptor(), "",
+                        [&](const FieldDescriptor* f, const std::string& path) {
+                          SchemaField s;
+                          s.field = path;
+                          s.keys = keys_of(f, path);
+                          const Param& p = params.at(s.keys.front());
+                          s.type = p.type;
+                          s.default_value = p.show();
+                          s.rule = p.rule.describe();
+                          s.used_by = used_by_of(f);
+                          out.push_back(std::move(s));
+                        });
+  return out;
 }
 
 MissionConfig parse_mission(const std::string& text, const std::string& source_name) {

@@ -24,6 +24,14 @@ struct VehicleStart {
   std::optional<Point2> home;  ///< where a return command sends it; default: the start
 };
 
+/// A mission-file field that only some policies use, as the loader found it set.
+struct PolicyScopedField {
+  std::string where;  ///< "FILE:LINE"
+  std::string field;  ///< its path in the file, e.g. "gains.kp1"
+  /// The policies that use it; empty: the policy itself decides it (the file's value is ignored).
+  std::vector<behaviours::Policy> used_by;
+};
+
 struct MissionConfig {
   std::string name = "mission";
   std::vector<VehicleStart> vehicles;
@@ -42,10 +50,38 @@ struct MissionConfig {
   double task_time_s = 1.0;              ///< when the ground station posts the waypoint task
   double duration_s = 1200.0;            ///< hard stop; a run also ends when the leader completes
   std::uint64_t seed = 1;
+  /// Fields of the mission file that only some policies use (filled by the loader).
+  std::vector<PolicyScopedField> policy_scoped;
+
+  /// The scalar parameters by key ("convoy_pd.kp1"), for the loader (param_fields.h). Each
+  /// part's rules are its own validate()'s.
+  template <class S, class V>
+  static void fields(S& s, V&& v) {
+    v("name", s.name);
+    v("policy", s.policy);
+    v("waypoint", s.waypoint);
+    v("convoy_pd", s.convoy_pd);
+    v("baseline", s.baseline);
+    v("collision_avoidance", s.collision_avoidance);
+    v("op_region", s.op_region);
+    v("environment", s.environment);
+    v("comms", s.comms);
+    v("auction", s.auction);
+    v("frontseat", s.frontseat);
+    v("control_period_s", s.control_period_s);
+    v("task_time_s", s.task_time_s);
+    v("duration_s", s.duration_s);
+    v("seed", s.seed);
+  }
 
   /// Validates every part and the cross-field rules (unique vehicle names, at least two
   /// vehicles, ...). Throws convoy::ConfigError naming the key and the value.
   void validate() const;
 };
+
+/// One line per field of the mission file that the mission's policy does not use:
+/// "FILE:LINE: warning: FIELD is not used by policy P (only by ...)", or "... is ignored: the
+/// policy decides it". Tools print them on stderr; nothing is ignored silently.
+std::vector<std::string> ignored_field_warnings(const MissionConfig& mission);
 
 }  // namespace convoy::mission

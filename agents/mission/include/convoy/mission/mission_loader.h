@@ -35,6 +35,21 @@ MissionConfig load_mission(const std::string& path);
 /// Parses and validates mission text; FILE in messages is source_name. Throws MissionError.
 MissionConfig parse_mission(const std::string& text, const std::string& source_name);
 
+/// One parameter field of the mission file as the schema (idl/mission.proto) declares it, with
+/// the C++ default and rule of the parameter(s) it sets.
+struct SchemaField {
+  std::string field;              ///< path in the file, e.g. "gains.kp1"
+  std::vector<std::string> keys;  ///< MissionConfig parameters it sets, e.g. "convoy_pd.kp1"
+  std::string type;               ///< double, int32, uint64, bool, string, enum
+  std::string default_value;      ///< of the (first) parameter
+  std::string rule;               ///< its field rule ("> 0", "in [0, 1]", ...), "" if none
+  std::string used_by;            ///< policies that use it ("" every one, "none": the policy's)
+};
+
+/// Every parameter field of the schema, in file order (structure such as vehicles and point
+/// lists left out). Throws std::logic_error if the schema names a parameter this build lacks.
+std::vector<SchemaField> mission_schema();
+
 /// Parses a MOOS-style point list "x,y:x,y:..." (metres, x east, y north), with optional
 /// spaces around numbers and separators, e.g. "-68,-136 : 47,-118 : 120,-47". Empty or blank
 /// text gives no points. Throws convoy::ConfigError "KEY = \"TOKEN\": RULE" naming key and the
