@@ -245,7 +245,7 @@ TEST(MissionLoader, EveryFieldLands) {
       "collision_avoidance { outer_range_m: 22 inner_range_m: 9 completed_range_m: 30\n"
       "  min_util_cpa_m: 3 max_util_cpa_m: 9 horizon_s: 20 contact_timeout_s: 6 priority: 220 }\n"
       "op_region { polygon { x_m: 0 y_m: 0 } polygon { x_m: 9 y_m: 0 } polygon { x_m: 0 y_m: 9 }\n"
-      "  mode: RECOVER priority: 310 }\n"
+      "  mode: RECOVER priority: 310 arm_on_entry: false }\n"
       "environment { current_east_mps: 0.1 current_north_mps: -0.2 wind_mean_speed_mps: 3\n"
       "  wind_from_deg: 90 gust_speed_std_mps: 0.5 gust_direction_std_deg: 5\n"
       "  gust_time_constant_s: 4 air_density_kg_m3: 1.2 }\n"
@@ -325,6 +325,7 @@ TEST(MissionLoader, EveryFieldLands) {
   EXPECT_EQ(c.op_region.polygon, (std::vector<Point2>{{0, 0}, {9, 0}, {0, 9}}));
   EXPECT_EQ(c.op_region.mode, OpRegionMode::kRecover);
   EXPECT_EQ(c.op_region.priority, 310.0);
+  EXPECT_FALSE(c.op_region.arm_on_entry);  // default true
 
   const EnvironmentParams& env = c.environment;
   EXPECT_EQ(env.current_east_mps, 0.1);
