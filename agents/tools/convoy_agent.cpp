@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
                  static_cast<unsigned long long>(agent.rejected().total()),
                  static_cast<unsigned long long>(link.rejected()),
                  static_cast<unsigned long long>(c.unknown_kind),
-                 static_cast<unsigned long long>(c.write_failures));
+                 static_cast<unsigned long long>(c.write_failures + link.write_failures()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "convoy_agent: %s\n", e.what());
     return 1;

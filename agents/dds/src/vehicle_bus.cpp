@@ -76,7 +76,7 @@ std::optional<NavState> AgentBusLink::wait_nav(double timeout_s) {
 
 void AgentBusLink::send(const frontseat::ThrusterPair& command, double stamp_s) {
   convoy_idl::ThrusterCommand w = thrust_to_wire(vehicle_, command, stamp_s);
-  cmd_w_->write(&w);
+  if (!cmd_w_->write(&w)) ++write_failures_;
 }
 
 SimBusLink::SimBusLink(Participant& p, const std::vector<std::string>& vehicles)
@@ -92,7 +92,7 @@ SimBusLink::SimBusLink(Participant& p, const std::vector<std::string>& vehicles)
 void SimBusLink::publish_nav(std::size_t index, const NavState& nav,
                              double course_over_ground_deg) {
   convoy_idl::NavigationState w = nav_to_wire(vehicles_[index], nav, course_over_ground_deg);
-  nav_w_[index]->write(&w);
+  if (!nav_w_[index]->write(&w)) ++write_failures_;
 }
 
 bool SimBusLink::connected(std::size_t index) const {
@@ -130,7 +130,7 @@ void ClockWriter::publish(double sim_time_s, double warp, std::uint64_t step) {
   c.sim_time_s(sim_time_s);
   c.warp(warp);
   c.step(step);
-  writer_->write(&c);
+  if (!writer_->write(&c)) ++write_failures_;
 }
 
 ClockReader::ClockReader(Participant& p) {

@@ -32,6 +32,8 @@ class AgentBusLink {
   std::optional<NavState> wait_nav(double timeout_s);
   void send(const frontseat::ThrusterPair& command, double stamp_s);
   std::uint64_t rejected() const { return rejected_; }
+  /// Commands whose write() failed (not sent).
+  std::uint64_t write_failures() const { return write_failures_; }
 
  private:
   Participant& participant_;
@@ -40,6 +42,7 @@ class AgentBusLink {
   fdds::DataWriter* cmd_w_ = nullptr;
   fdds::WaitSet waitset_;
   std::uint64_t rejected_ = 0;
+  std::uint64_t write_failures_ = 0;
 };
 
 struct HullCommand {
@@ -56,6 +59,8 @@ class SimBusLink {
   /// The newest valid command per hull since the last call.
   std::vector<HullCommand> take_commands();
   std::uint64_t rejected() const { return rejected_; }
+  /// Navigation samples whose write() failed (not sent).
+  std::uint64_t write_failures() const { return write_failures_; }
   /// True once hull `index`'s agent reads its navigation and writes its commands.
   bool connected(std::size_t index) const;
 
@@ -65,6 +70,7 @@ class SimBusLink {
   std::vector<fdds::DataWriter*> nav_w_;
   std::vector<fdds::DataReader*> cmd_r_;
   std::uint64_t rejected_ = 0;
+  std::uint64_t write_failures_ = 0;
 };
 
 /// Writes the sim clock on one participant (the sim server writes it on both networks).
@@ -72,9 +78,12 @@ class ClockWriter {
  public:
   explicit ClockWriter(Participant& participant);
   void publish(double sim_time_s, double warp, std::uint64_t step);
+  /// Clock samples whose write() failed (not sent).
+  std::uint64_t write_failures() const { return write_failures_; }
 
  private:
   fdds::DataWriter* writer_ = nullptr;
+  std::uint64_t write_failures_ = 0;
 };
 
 /// Reads the sim clock (ground station, tools). Invalid samples are ignored.
