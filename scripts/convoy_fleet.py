@@ -153,6 +153,12 @@ class Fleet:
                            timeout=timeout, cwd=ROOT)
         return r.returncode, r.stdout + r.stderr
 
+    def sim_now(self):
+        """The fleet's sim time as the ground station's status shows it; -1 if not heard."""
+        code, text = self.gs("status", "--once", timeout=60)
+        m = re.search(r"^sim t = ([\d.]+) s", text, re.M)
+        return float(m.group(1)) if m else -1.0
+
     def kill(self, key, sig=signal.SIGKILL):
         p, _ = self.procs[key]
         if p.poll() is None:

@@ -174,14 +174,14 @@ int main(int argc, char** argv) {
     }
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    std::fprintf(stderr,
-                 "sim_server: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f rejected_commands=%llu "
-                 "write_failures=%llu\n",
-                 hulls.time_s(), wall_s, convoy::process_cpu_seconds(),
-                 static_cast<unsigned long long>(link.rejected()),
-                 static_cast<unsigned long long>(link.write_failures() +
-                                                 bus_clock.write_failures() +
-                                                 fleet_clock.write_failures()));
+    std::fprintf(
+        stderr,
+        "sim_server: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f rejected_commands=%llu "
+        "write_failures=%llu\n",
+        hulls.time_s(), wall_s, convoy::process_cpu_seconds(),
+        static_cast<unsigned long long>(link.rejected()),
+        static_cast<unsigned long long>(link.write_failures() + bus_clock.write_failures() +
+                                        fleet_clock.write_failures()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim_server: %s\n", e.what());
     return 1;

@@ -50,15 +50,9 @@ def check(ok, what):
         FAILURES.append(what)
 
 
-def sim_now(fleet):
-    code, text = fleet.gs("status", "--once", timeout=60)
-    m = re.search(r"^sim t = ([\d.]+) s", text, re.M)
-    return float(m.group(1)) if m else -1.0
-
-
 def wait_sim(fleet, t_s):
     while True:
-        now = sim_now(fleet)
+        now = fleet.sim_now()
         if now >= t_s:
             return now
         time.sleep(max(0.2, min(5.0, (t_s - now) / WARP)))
@@ -174,7 +168,7 @@ def commands(out, domain):
         ranks = {m.group(1): int(m.group(2)) for m in
                  re.finditer(r"^(\w+)\s+(?:leader|follower)\s+(\d+)", text, re.M)}
         tail = max(ranks, key=ranks.get) if ranks else "ben"
-        print("convoy at t = %.0f s: %s" % (sim_now(fleet), " > ".join(
+        print("convoy at t = %.0f s: %s" % (fleet.sim_now(), " > ".join(
             sorted(ranks, key=ranks.get))), flush=True)
 
         # No --mission: the console, started in /, finds the default mission itself.
@@ -303,8 +297,8 @@ def convoy_task(out, domain):
         code, text = fleet.gs("task", "convoy", timeout=120)
         print(text.strip(), flush=True)
         check(code == 0 and "won by %s" % late in text, "task convoy: %s took the place" % late)
-        t_task = issued_at(text) or sim_now(fleet)
-        wait_sim(fleet, sim_now(fleet) + 90.0)
+        t_task = issued_at(text) or fleet.sim_now()
+        wait_sim(fleet, fleet.sim_now() + 90.0)
     finally:
         fleet.stop()
     log = Log(log_path)

@@ -52,16 +52,10 @@ def check(ok, what):
         FAILURES.append(what)
 
 
-def sim_now(fleet):
-    code, text = fleet.gs("status", "--once", timeout=60)
-    m = re.search(r"^sim t = ([\d.]+) s", text, re.M)
-    return float(m.group(1)) if m else -1.0
-
-
 def wait_sim(fleet, t_s, limit_s=120):
     end = time.time() + limit_s
     while time.time() < end:
-        now = sim_now(fleet)
+        now = fleet.sim_now()
         if now >= t_s:
             return now
         time.sleep(max(0.2, min(5.0, (t_s - now) / WARP)))
