@@ -7,7 +7,9 @@ clean). Each fleet uses its own DDS domain (fleet = domain, vehicle bus = domain
 """
 
 import os
+import pty
 import re
+import select
 import signal
 import subprocess
 import sys
@@ -206,6 +208,52 @@ class Fleet:
 
     def log_text(self, key):
         return open(os.path.join(self.workdir, key + ".log")).read()
+
+
+class Console:
+    """convoy_gs console on a pseudo-terminal: send a line, read until the prompt returns. One
+    long-lived ground station: its commands go out from a participant the fleet (and any other
+    reader) has long discovered."""
+
+    def __init__(self, argv, cwd=None):
+        self.pid, self.fd = pty.fork()
+        if self.pid == 0:
+            if cwd:
+                os.chdir(cwd)
+            os.execv(argv[0], argv)
+        self.out = ""
+        self.read_until("gs> ", 60)
+
+    def read_until(self, marker, timeout):
+        end = time.time() + timeout
+        start = len(self.out)
+        while time.time() < end:
+            r, _, _ = select.select([self.fd], [], [], 0.2)
+            if r:
+                try:
+                    self.out += os.read(self.fd, 4096).decode(errors="replace")
+                except OSError:
+                    break
+                if marker in self.out[start:]:
+                    return self.out[start:]
+        return self.out[start:]
+
+    def run(self, line, timeout=60):
+        os.write(self.fd, (line + "\n").encode())
+        return self.read_until("gs> ", timeout)
+
+    def close(self):
+        try:
+            os.write(self.fd, b"quit\n")
+        except OSError:
+            pass
+        for _ in range(50):
+            pid, _ = os.waitpid(self.pid, os.WNOHANG)
+            if pid:
+                return
+            time.sleep(0.1)
+        os.kill(self.pid, 9)
+        os.waitpid(self.pid, 0)
 
 
 def run_convoy(fleet, log_path, laps=None, start_vehicles=None, hold_s=1.0, task_at_s=1.0):

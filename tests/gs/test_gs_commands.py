@@ -22,9 +22,7 @@ Every process is stopped at the end; the test fails if any outlives it or leaves
 import argparse
 import math
 import os
-import pty
 import re
-import select
 import sys
 import time
 
@@ -102,49 +100,6 @@ class Log:
         return None
 
 
-class Console:
-    """convoy_gs console on a pseudo-terminal: send a line, read until the prompt returns."""
-
-    def __init__(self, argv):
-        self.pid, self.fd = pty.fork()
-        if self.pid == 0:
-            os.chdir("/")  # the defaults must not depend on the current directory
-            os.execv(argv[0], argv)
-        self.out = ""
-        self.read_until("gs> ", 60)
-
-    def read_until(self, marker, timeout):
-        end = time.time() + timeout
-        start = len(self.out)
-        while time.time() < end:
-            r, _, _ = select.select([self.fd], [], [], 0.2)
-            if r:
-                try:
-                    self.out += os.read(self.fd, 4096).decode(errors="replace")
-                except OSError:
-                    break
-                if marker in self.out[start:]:
-                    return self.out[start:]
-        return self.out[start:]
-
-    def run(self, line, timeout=60):
-        os.write(self.fd, (line + "\n").encode())
-        return self.read_until("gs> ", timeout)
-
-    def close(self):
-        try:
-            os.write(self.fd, b"quit\n")
-        except OSError:
-            pass
-        for _ in range(50):
-            pid, _ = os.waitpid(self.pid, os.WNOHANG)
-            if pid:
-                return
-            time.sleep(0.1)
-        os.kill(self.pid, 9)
-        os.waitpid(self.pid, 0)
-
-
 def commands(out, domain):
     fleet = convoy_fleet.Fleet(os.path.join(out, "processes"), domain, warp=WARP)
     log_path = os.path.join(out, "fleet.log")
@@ -172,8 +127,8 @@ def commands(out, domain):
             sorted(ranks, key=ranks.get))), flush=True)
 
         # No --mission: the console, started in /, finds the default mission itself.
-        console = Console([os.path.join(convoy_fleet.BIN, "convoy_gs")] + fleet.common +
-                          ["console"])
+        console = convoy_fleet.Console([os.path.join(convoy_fleet.BIN, "convoy_gs")] +
+                                       fleet.common + ["console"], cwd="/")
         try:
             reply = console.run("bogus")
             check("unknown command 'bogus'" in reply, "console names an unknown command")

@@ -68,13 +68,12 @@ def mission_starts(path):
             r'name: "(\w+)" x_m: ([-\d.]+) y_m: ([-\d.]+)', f.read())}
 
 
-def command(fleet, *args):
-    """Sends one ground command with convoy_gs; returns (kind, id, vehicle or "") as printed."""
-    code, text = fleet.gs(*args, timeout=120)
+def command(console, line):
+    """Sends one ground command at the console; returns (kind, id, vehicle or "") as printed."""
+    text = console.run(line, timeout=120)
     print(text.strip(), flush=True)
     m = re.search(r"^(\w+) \(id (\d+)\) to (.+?) at t = ([\d.]+) s", text, re.M)
-    check(code == 0 and m is not None, "convoy_gs %s: acknowledged (exit %d)" % (" ".join(args),
-                                                                                code))
+    check(m is not None and "acknowledged by" in text, "console %s: acknowledged" % line)
     if not m:
         return None
     target = "" if m.group(3) == "every vehicle" else m.group(3)
@@ -151,9 +150,13 @@ def run(reader, out):
                             stderr=reader_log, text=True, start_new_session=True)
     sent = {}
     summary_text = ""
+    console = None
     try:
         time.sleep(0.5)
         text = convoy_fleet.run_convoy(fleet, log_path, laps=1)
+        # Commands go from a console started long before them: a one-shot convoy_gs sends as
+        # soon as the vehicles' readers match, which can be before Cyclone has discovered it.
+        console = convoy_fleet.Console(fleet.gs_argv("console"))
         print(text, flush=True)
         m = re.search(r"task (\d+) posted at t = ([\d.]+) s; won by (\w+)", text)
         check(m is not None, "waypoint task taken")
@@ -164,11 +167,13 @@ def run(reader, out):
         ranks = {m.group(1): int(m.group(2)) for m in
                  re.finditer(r"^(\w+)\s+(?:leader|follower)\s+(\d+)", text, re.M)}
         tail = max(ranks, key=ranks.get) if ranks else vehicles[-1]
-        sent["halt"] = command(fleet, "halt", "--vehicle", tail)
-        sent["resume"] = command(fleet, "resume")
+        sent["halt"] = command(console, "halt --vehicle %s" % tail)
+        sent["resume"] = command(console, "resume")
         # Long enough for the statuses that acknowledge the resume, and for more points.
         wait_sim(fleet, (sent["resume"][3] if sent["resume"] else HALT_AT_S) + AFTER_S)
     finally:
+        if console is not None:
+            console.close()
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGINT)
         try:
