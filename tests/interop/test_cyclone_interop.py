@@ -154,9 +154,12 @@ def run(reader, out):
     try:
         time.sleep(0.5)
         text = convoy_fleet.run_convoy(fleet, log_path, laps=1)
-        # Commands go from a console started long before them: a one-shot convoy_gs sends as
-        # soon as the vehicles' readers match, which can be before Cyclone has discovered it.
+        # Commands go from a console started long before them, and after a first command that
+        # is not checked: a Cyclone reader can take the first sample of a writer it has just
+        # matched for history and skip it (volatile), as it did with one-shot convoy_gs
+        # processes and with the console's first command (twice in CI-style runs).
         console = convoy_fleet.Console(fleet.gs_argv("console"))
+        console.run("resume", timeout=120)  # nobody is halted: a no-op for the fleet
         print(text, flush=True)
         m = re.search(r"task (\d+) posted at t = ([\d.]+) s; won by (\w+)", text)
         check(m is not None, "waypoint task taken")
