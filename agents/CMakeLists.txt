@@ -55,6 +55,7 @@ convoy_warnings(convoy_auction)
 
 add_subdirectory(metrics)
 add_subdirectory(mission)
+add_subdirectory(network)
 
 # The parameters of one vehicle's autonomy (plain, validated): what a mission gives a vehicle.
 add_library(convoy_agent_params agent/src/agent_params.cpp)

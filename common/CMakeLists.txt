@@ -4,3 +4,9 @@ add_library(convoy_common src/angles.cpp src/environment_params.cpp src/param_fi
 target_include_directories(convoy_common PUBLIC include)
 convoy_warnings(convoy_common)
 
+
+# Protobuf text-format files with file:line:column errors (missions, network scenarios).
+add_library(convoy_text_proto src/text_proto.cpp)
+target_include_directories(convoy_text_proto PUBLIC include)
+target_link_libraries(convoy_text_proto PUBLIC protobuf::libprotobuf)
+convoy_warnings(convoy_text_proto)

@@ -27,7 +27,8 @@ target_include_directories(convoy_idl SYSTEM PUBLIC ${IDL_OUT})
 target_link_libraries(convoy_idl PUBLIC fastrtps fastcdr)
 
 set(CONVOY_PROTO_FILES ${CMAKE_CURRENT_SOURCE_DIR}/convoy_log.proto
-                       ${CMAKE_CURRENT_SOURCE_DIR}/mission.proto)
+                       ${CMAKE_CURRENT_SOURCE_DIR}/mission.proto
+                       ${CMAKE_CURRENT_SOURCE_DIR}/network_scenario.proto)
 add_library(convoy_proto)
 target_include_directories(convoy_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(convoy_proto PUBLIC protobuf::libprotobuf)

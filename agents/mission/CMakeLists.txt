@@ -5,5 +5,5 @@ target_include_directories(convoy_mission PUBLIC include)
 target_link_libraries(convoy_mission
   PUBLIC convoy_agent_params convoy_behaviour_params convoy_auction_params convoy_frontseat
          convoy_fleet convoy_common
-  PRIVATE convoy_proto)
+  PRIVATE convoy_proto convoy_text_proto)
 convoy_warnings(convoy_mission)

@@ -1,6 +1,5 @@
 #include "convoy/mission/mission_loader.h"
 
-#include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
 #include <algorithm>
@@ -19,6 +18,7 @@
 #include <utility>
 
 #include "convoy/common/param_fields.h"
+#include "convoy/common/text_proto.h"
 #include "convoy/common/validation.h"
 #include "mission.pb.h"
 
@@ -53,32 +53,6 @@ bool parse_finite(std::string_view s, double& out) {
   const auto res = std::from_chars(s.data(), s.data() + s.size(), out);
   return res.ec == std::errc() && res.ptr == s.data() + s.size() && std::isfinite(out);
 }
-
-// Keeps the first error of the text parser, with its 1-based line and column.
-class FirstErrorCollector final : public google::protobuf::io::ErrorCollector {
- public:
-  void AddError(int line, google::protobuf::io::ColumnNumber column,
-                const std::string& message) override {
-    if (!error_.empty()) return;
-    std::string located(1, ':');
-    if (line >= 0) {
-      located += std::to_string(line + 1);
-      located += ':';
-      located += std::to_string(column + 1);
-      located += ':';
-    }
-    located += ' ';
-    located += message;
-    error_ = std::move(located);
-  }
-  void AddWarning(int, google::protobuf::io::ColumnNumber, const std::string&) override {}
-
-  /// ":LINE:COL: message" (": message" without a location), to follow the file name.
-  std::string error() const { return error_.empty() ? ": cannot parse" : error_; }
-
- private:
-  std::string error_;
-};
 
 // Config keys of structure (not parameters) whose mission-file field has another name.
 struct KeyRename {
@@ -508,14 +482,6 @@ class MissionReader {
   std::map<std::string, int> lines_;
 };
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
-std::string error_text(int error) {
-  return std::error_code(error, std::generic_category()).message();
-}
-
 }  // namespace
 
 std::vector<Point2> parse_point_string(const std::string& text, const std::string& key) {
@@ -567,25 +533,20 @@ std::vector<SchemaField> mission_schema() {
 MissionConfig parse_mission(const std::string& text, const std::string& source_name) {
   pb::Mission file;
   TextFormat::ParseInfoTree tree;
-  FirstErrorCollector errors;
-  TextFormat::Parser parser;
-  parser.RecordErrorsTo(&errors);
-  parser.WriteLocationsTo(&tree);
-  if (!parser.ParseFromString(text, &file)) {
-    throw MissionError(source_name + errors.error());
+  try {
+    parse_text_proto(text, source_name, file, &tree);
+  } catch (const TextProtoError& e) {
+    throw MissionError(e.what());
   }
   return MissionReader(source_name, file, tree).read();
 }
 
 MissionConfig load_mission(const std::string& path) {
-  const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw MissionError(path + ": cannot open: " + error_text(errno));
   std::string text;
-  char buf[1 << 14];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, file.get())) > 0) text.append(buf, n);
-  if (std::ferror(file.get()) != 0) {
-    throw MissionError(path + ": cannot read: " + error_text(errno));
+  try {
+    text = read_text_file(path);
+  } catch (const TextProtoError& e) {
+    throw MissionError(e.what());
   }
   return parse_mission(text, path);
 }

@@ -1,0 +1,15 @@
+# Network degradation, pure: scenarios and their loader, loss draws, token bucket, link clock
+# and one host's impairment. Label "network" as well as "unit".
+function(convoy_network_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  convoy_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;network")
+endfunction()
+convoy_network_test(test_scenario test_scenario.cpp convoy_network)
+convoy_network_test(test_loss_process test_loss_process.cpp convoy_network)
+convoy_network_test(test_token_bucket test_token_bucket.cpp convoy_network)
+convoy_network_test(test_link_clock test_link_clock.cpp convoy_network)
+convoy_network_test(test_impairment test_impairment.cpp convoy_network)
+convoy_network_test(test_scenario_loader test_scenario_loader.cpp convoy_network_scenario)
+target_compile_definitions(test_scenario_loader PRIVATE CONVOY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
