@@ -6,7 +6,7 @@ convoy_warnings(convoy_common)
 
 
 # Protobuf text-format files with file:line:column errors (missions, network scenarios).
-add_library(convoy_text_proto src/text_proto.cpp)
-target_include_directories(convoy_text_proto PUBLIC include)
+add_library(convoy_text_proto text_proto/src/text_proto.cpp)
+target_include_directories(convoy_text_proto PUBLIC text_proto/include)
 target_link_libraries(convoy_text_proto PUBLIC protobuf::libprotobuf)
 convoy_warnings(convoy_text_proto)
