@@ -78,9 +78,11 @@ convoy_warnings(helm_tick_bench)
 # DDS adapters (Fast DDS at the edge): QoS profiles, participants, the fleet port and the
 # vehicle bus on DDS, wire conversions. Shared by convoy_agent, sim_server and convoy_gs.
 add_library(convoy_dds dds/src/dds_options.cpp dds/src/qos_library.cpp dds/src/participant.cpp
-  dds/src/discovery_tracker.cpp dds/src/wire.cpp dds/src/dds_fleet_port.cpp dds/src/vehicle_bus.cpp)
+  dds/src/discovery_tracker.cpp dds/src/wire.cpp dds/src/dds_fleet_port.cpp dds/src/vehicle_bus.cpp
+  dds/src/network_emulation.cpp)
 target_include_directories(convoy_dds PUBLIC dds/include)
-target_link_libraries(convoy_dds PUBLIC convoy_idl convoy_fleet convoy_frontseat convoy_common fastrtps fastcdr
+target_link_libraries(convoy_dds PUBLIC convoy_idl convoy_fleet convoy_frontseat convoy_network
+                                        convoy_network_scenario convoy_common fastrtps fastcdr
                                  PRIVATE CLI11::CLI11)
 
 convoy_warnings(convoy_dds)

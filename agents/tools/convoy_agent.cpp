@@ -14,6 +14,7 @@
 #include "convoy/common/process_cpu.h"
 #include "convoy/common/shutdown.h"
 #include "convoy/dds/dds_fleet_port.h"
+#include "convoy/dds/network_emulation.h"
 #include "convoy/dds/topics.h"
 #include "convoy/dds/vehicle_bus.h"
 #include "convoy/mission/mission_loader.h"
@@ -69,8 +70,13 @@ int main(int argc, char** argv) {
     }
     std::vector<std::string> roles = convoy::dds::all_roles();
     const auto qos = convoy::dds::QosLibrary::load(dds, roles);
-    convoy::dds::Participant fleet(qos, dds.fleet_domain(), "agent_" + name);
+    const auto network = convoy::dds::NetworkEmulation::from_options(dds, name);
+    convoy::dds::Participant fleet(qos, dds.fleet_domain(), "agent_" + name, nullptr,
+                                   network.get());
     convoy::dds::Participant bus(qos, dds.bus_domain(), "agent_" + name + "_bus");
+    // The emulated network runs delays and caps at the sim's warp, which the bus clock tells.
+    std::unique_ptr<convoy::dds::ClockReader> bus_clock;
+    if (network) bus_clock = std::make_unique<convoy::dds::ClockReader>(bus);
     convoy::dds::DdsFleetPort port(fleet, name, convoy::dds::FleetEndpoint::kVehicle);
     convoy::dds::AgentBusLink link(bus, name);
     convoy::agent::Agent agent(convoy::mission::agent_params_for(m, name), port);
@@ -92,6 +98,10 @@ int main(int argc, char** argv) {
       if (!nav || nav->stamp_s <= last_stamp_s) continue;
       last_nav_wall = std::chrono::steady_clock::now();
       last_stamp_s = nav->stamp_s;
+      if (network) {
+        bus_clock->now_s(0.0);
+        network->set_clock(nav->stamp_s, bus_clock->warp());
+      }
       if (first_stamp_s < 0.0) first_stamp_s = nav->stamp_s;
       const convoy::frontseat::ThrusterPair cmd = agent.tick(nav->stamp_s, *nav);
       link.send(cmd, nav->stamp_s);
@@ -115,7 +125,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "convoy_agent %s: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f ticks=%llu "
                  "published=%llu published_bytes=%llu received=%llu rejected=%llu "
-                 "rejected_nav=%llu unknown_kind=%llu write_failures=%llu\n",
+                 "rejected_nav=%llu unknown_kind=%llu write_failures=%llu%s%s\n",
                  name.c_str(), first_stamp_s < 0.0 ? 0.0 : last_stamp_s - first_stamp_s, wall_s,
                  convoy::process_cpu_seconds(), static_cast<unsigned long long>(ticks),
                  static_cast<unsigned long long>(c.published),
@@ -124,7 +134,8 @@ int main(int argc, char** argv) {
                  static_cast<unsigned long long>(agent.rejected().total()),
                  static_cast<unsigned long long>(link.rejected()),
                  static_cast<unsigned long long>(c.unknown_kind),
-                 static_cast<unsigned long long>(c.write_failures + link.write_failures()));
+                 static_cast<unsigned long long>(c.write_failures + link.write_failures()),
+                 network ? " " : "", network ? network->stats().c_str() : "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "convoy_agent: %s\n", e.what());
     return 1;

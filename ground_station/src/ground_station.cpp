@@ -35,8 +35,9 @@ GroundStation::GroundStation(const dds::DdsOptions& options)
     : options_(options),
       qos_(dds::QosLibrary::load(options, gs_roles())),
       discovery_(std::make_unique<dds::DiscoveryTracker>()),
+      network_(dds::NetworkEmulation::from_options(options, network::kGroundStationHost)),
       participant_(std::make_unique<dds::Participant>(qos_, options.fleet_domain(), "convoy_gs",
-                                                      discovery_.get())),
+                                                      discovery_.get(), network_.get())),
       port_ptr_(std::make_unique<dds::DdsFleetPort>(*participant_, "gs")),
       port_(*port_ptr_),
       clock_(std::make_unique<dds::ClockReader>(*participant_)) {}
@@ -51,6 +52,7 @@ std::set<std::string> GroundStation::vehicles_reading_commands() const {
 
 double GroundStation::now_s(double timeout_s) {
   const auto t = clock_->now_s(timeout_s);
+  if (t && network_) network_->set_clock(*t, clock_->warp());
   if (!t) {
     throw std::runtime_error("no sim clock on fleet domain " +
                              std::to_string(options_.fleet_domain()) +

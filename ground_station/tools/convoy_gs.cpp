@@ -283,10 +283,11 @@ int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
   writer.close();
   std::fprintf(stderr, "convoy_gs: logged %llu records to %s\n",
                static_cast<unsigned long long>(writer.records()), a.out.c_str());
-  std::fprintf(stderr, "convoy_gs: stats sim_s=%.1f cpu_s=%.3f records=%llu rejected=%llu\n",
+  std::fprintf(stderr, "convoy_gs: stats sim_s=%.1f cpu_s=%.3f records=%llu rejected=%llu%s%s\n",
                gs.now_s() - start_s, convoy::process_cpu_seconds(),
                static_cast<unsigned long long>(writer.records()),
-               static_cast<unsigned long long>(gs.rejected().total()));
+               static_cast<unsigned long long>(gs.rejected().total()), gs.network() ? " " : "",
+               gs.network() ? gs.network()->stats().c_str() : "");
   return 0;
 }
 

@@ -19,6 +19,7 @@
 #include "convoy/common/data_files.h"
 #include "convoy/common/process_cpu.h"
 #include "convoy/common/shutdown.h"
+#include "convoy/dds/network_emulation.h"
 #include "convoy/dds/participant.h"
 #include "convoy/dds/topics.h"
 #include "convoy/dds/vehicle_bus.h"
@@ -78,7 +79,11 @@ int main(int argc, char** argv) {
         dds, {convoy::dds::kRoleNavigation, convoy::dds::kRoleThrusterCommand,
               convoy::dds::kRoleSimClock});
     convoy::dds::Participant bus(qos, dds.bus_domain(), "sim_server");
-    convoy::dds::Participant fleet(qos, dds.fleet_domain(), "sim_server_clock");
+    // The clock is never degraded; the emulation only names this participant to the others.
+    const auto network =
+        convoy::dds::NetworkEmulation::from_options(dds, convoy::network::kSimServerHost);
+    convoy::dds::Participant fleet(qos, dds.fleet_domain(), "sim_server_clock", nullptr,
+                                   network.get());
     std::vector<std::string> names;
     for (const auto& v : m.vehicles) names.push_back(v.name);
     convoy::dds::SimBusLink link(bus, names);
@@ -113,6 +118,7 @@ int main(int argc, char** argv) {
             k.course_over_ground_deg);
       }
       bus_clock.publish(t, warp, control_step);
+      if (network) network->set_clock(t, warp);
       // The fleet needs the clock for stamps, not for control: 2 Hz is plenty, and each
       // sample wakes every ground station.
       if (control_step % 5 == 0) fleet_clock.publish(t, warp, control_step);
@@ -177,11 +183,12 @@ int main(int argc, char** argv) {
     std::fprintf(
         stderr,
         "sim_server: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f rejected_commands=%llu "
-        "write_failures=%llu\n",
+        "write_failures=%llu%s%s\n",
         hulls.time_s(), wall_s, convoy::process_cpu_seconds(),
         static_cast<unsigned long long>(link.rejected()),
         static_cast<unsigned long long>(link.write_failures() + bus_clock.write_failures() +
-                                        fleet_clock.write_failures()));
+                                        fleet_clock.write_failures()),
+        network ? " " : "", network ? network->stats().c_str() : "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim_server: %s\n", e.what());
     return 1;

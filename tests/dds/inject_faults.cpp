@@ -10,6 +10,7 @@
 #include <limits>
 #include <thread>
 
+#include "convoy/dds/network_emulation.h"
 #include "convoy/dds/participant.h"
 #include "convoy/dds/topics.h"
 #include "convoy_typesPubSubTypes.h"
@@ -28,7 +29,8 @@ int main(int argc, char** argv) {
   namespace d = convoy::dds;
   try {
     const auto qos = d::QosLibrary::load(dds, d::all_roles());
-    d::Participant fleet(qos, dds.fleet_domain(), "inject_faults");
+    const auto network = d::NetworkEmulation::from_options(dds, "inject_faults");
+    d::Participant fleet(qos, dds.fleet_domain(), "inject_faults", nullptr, network.get());
     d::Participant bus(qos, dds.bus_domain(), "inject_faults_bus");
     auto* pw =
         fleet.writer(fleet.topic<convoy_idl::TrajectoryPointPubSubType>(d::kTrajectoryPointTopic),

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "convoy/dds/dds_fleet_port.h"
+#include "convoy/dds/network_emulation.h"
 #include "convoy/dds/topics.h"
 
 extern char** environ;
@@ -28,8 +29,11 @@ double monotonic_s() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-int follower(const convoy::dds::QosLibrary& qos, int domain, int count, double timeout_s) {
-  convoy::dds::Participant p(qos, domain, "latency_follower");
+int follower(const convoy::dds::QosLibrary& qos, const convoy::dds::DdsOptions& dds, int count,
+             double timeout_s) {
+  // Without a sim clock an emulated network runs at warp 1 from sim time 0.
+  const auto network = convoy::dds::NetworkEmulation::from_options(dds, "ben");
+  convoy::dds::Participant p(qos, dds.fleet_domain(), "latency_follower", nullptr, network.get());
   convoy::dds::DdsFleetPort port(p, "ben");
   std::vector<double> latency_us;
   const double give_up = monotonic_s() + timeout_s;
@@ -76,7 +80,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     const auto qos = convoy::dds::QosLibrary::load(dds, convoy::dds::all_roles());
-    if (as_follower) return follower(qos, dds.fleet_domain(), count, 60.0);
+    if (as_follower) return follower(qos, dds, count, 60.0);
 
     std::vector<std::string> args = {argv[0],
                                      "--follower",
@@ -87,6 +91,10 @@ int main(int argc, char** argv) {
                                      "--participant-profile",
                                      dds.participant_profile};
     if (!dds.qos_file.empty()) args.insert(args.end(), {"--qos", dds.qos_file});
+    if (!dds.qos_set.empty()) args.insert(args.end(), {"--qos-set", dds.qos_set});
+    if (!dds.network_scenario.empty()) {
+      args.insert(args.end(), {"--network-scenario", dds.network_scenario});
+    }
     std::vector<char*> cargs;
     for (auto& a : args) cargs.push_back(a.data());
     cargs.push_back(nullptr);
@@ -97,7 +105,8 @@ int main(int argc, char** argv) {
     }
     int code = 1;
     {
-      convoy::dds::Participant p(qos, dds.fleet_domain(), "latency_leader");
+      const auto network = convoy::dds::NetworkEmulation::from_options(dds, "abe");
+      convoy::dds::Participant p(qos, dds.fleet_domain(), "latency_leader", nullptr, network.get());
       convoy::dds::DdsFleetPort port(p, "abe");
       for (int i = 0; i < 500 && port.matched_point_readers() < 2; ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -21,6 +21,11 @@ void add_dds_options(CLI::App& app, DdsOptions& o) {
       ->capture_default_str()
       ->envname("CONVOY_DOMAIN")
       ->check(CLI::Range(0, 231));
+  app.add_option("--network-scenario", o.network_scenario,
+                 "degrade the fleet network in-process as this scenario file says "
+                 "(missions/network/*.pbtxt); never the vehicle bus")
+      ->envname("CONVOY_NETWORK_SCENARIO")
+      ->check(CLI::ExistingFile);
 }
 
 }  // namespace convoy::dds

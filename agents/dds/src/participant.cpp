@@ -2,12 +2,18 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include "convoy/dds/network_emulation.h"
+
 namespace convoy::dds {
 
 using eprosima::fastrtps::types::ReturnCode_t;
 
 Participant::Participant(const QosLibrary& qos, int domain_id, const std::string& name,
                          fdds::DomainParticipantListener* listener)
+    : Participant(qos, domain_id, name, listener, nullptr) {}
+
+Participant::Participant(const QosLibrary& qos, int domain_id, const std::string& name,
+                         fdds::DomainParticipantListener* listener, NetworkEmulation* network)
     : qos_(qos) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos pq;
@@ -17,6 +23,10 @@ Participant::Participant(const QosLibrary& qos, int domain_id, const std::string
                    qos.file());
   }
   pq.name(name);
+  if (network != nullptr) {
+    network->install(pq);
+    listener = network->listener(listener);
+  }
   // Discovery callbacks reach the listener whatever the mask; no entity status goes to it.
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), pq, listener,
                                              fdds::StatusMask::none());
@@ -25,6 +35,7 @@ Participant::Participant(const QosLibrary& qos, int domain_id, const std::string
                    std::to_string(domain_id) + " with profile '" + qos.participant_profile() +
                    "' from " + qos.file());
   }
+  if (network != nullptr) network->learn_self(participant_->guid().guidPrefix);
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {

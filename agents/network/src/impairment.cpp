@@ -50,9 +50,11 @@ TokenBucket& Impairment::bucket(std::size_t phase, std::size_t rule) {
   return *slot;
 }
 
-ReceiveVerdict Impairment::on_receive(const std::string& sender, double sim_s, double now_s) {
+ReceiveVerdict Impairment::on_receive(const std::string& sender, double sim_s, double now_s,
+                                      std::size_t bytes) {
   LinkCounters& c = links_[sender];
   ++c.received;
+  c.received_bytes += bytes;
   ReceiveVerdict v;
   v.deliver_s = now_s;
   if (sender == self_ || sender == kSimServerHost) return v;

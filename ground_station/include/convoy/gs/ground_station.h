@@ -9,6 +9,7 @@
 
 #include "convoy/dds/dds_fleet_port.h"
 #include "convoy/dds/discovery_tracker.h"
+#include "convoy/dds/network_emulation.h"
 #include "convoy/dds/vehicle_bus.h"
 #include "convoy/fleet/messages.h"
 #include "convoy/fleet/sanitize.h"
@@ -38,11 +39,14 @@ class GroundStation {
   std::set<std::string> vehicles_reading_commands() const;
   /// The sim server's time warp, from its clock (1 until a clock sample arrived).
   double warp() const { return clock_->warp(); }
+  /// The in-process network emulation of this node (--network-scenario), or null.
+  const dds::NetworkEmulation* network() const { return network_.get(); }
 
  private:
   dds::DdsOptions options_;
   dds::QosLibrary qos_;
   std::unique_ptr<dds::DiscoveryTracker> discovery_;  // before the participant that calls it
+  std::unique_ptr<dds::NetworkEmulation> network_;    // likewise
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::DdsFleetPort> port_ptr_;
   dds::DdsFleetPort& port_;

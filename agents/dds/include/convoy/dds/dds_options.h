@@ -16,6 +16,9 @@ struct DdsOptions {
   std::string qos_set;   ///< profile set overriding some roles, e.g. "lossy_radio"; empty: none
   std::string participant_profile = "convoy_participant";
   int domain = 0;  ///< fleet domain; the vehicle bus is domain + 1
+  /// Network scenario file degrading the fleet participant in-process (network_emulation.h);
+  /// empty: off.
+  std::string network_scenario;
 
   int fleet_domain() const { return domain; }
   int bus_domain() const { return domain + 1; }
@@ -23,8 +26,9 @@ struct DdsOptions {
   void validate() const;
 };
 
-/// Adds --qos, --qos-set, --participant-profile and --domain to app. Defaults come from the
-/// environment when set: CONVOY_QOS_SET, CONVOY_PARTICIPANT_PROFILE, CONVOY_DOMAIN.
+/// Adds --qos, --qos-set, --participant-profile, --domain and --network-scenario to app.
+/// Defaults come from the environment when set: CONVOY_QOS_SET, CONVOY_PARTICIPANT_PROFILE,
+/// CONVOY_DOMAIN, CONVOY_NETWORK_SCENARIO.
 void add_dds_options(CLI::App& app, DdsOptions& options);
 
 }  // namespace convoy::dds

@@ -21,6 +21,10 @@
 #include "convoy/dds/qos_library.h"
 
 namespace convoy::dds {
+class NetworkEmulation;
+}
+
+namespace convoy::dds {
 
 class DdsError : public std::runtime_error {
  public:
@@ -35,6 +39,10 @@ class Participant {
   /// (not owned; must outlive the participant) hears discovery from the first announcement.
   Participant(const QosLibrary& qos, int domain_id, const std::string& name,
               fdds::DomainParticipantListener* listener = nullptr);
+  /// The same on the fleet network of one host: with `network` (not owned, must outlive the
+  /// participant; may be null) its transports are degraded as the scenario says.
+  Participant(const QosLibrary& qos, int domain_id, const std::string& name,
+              fdds::DomainParticipantListener* listener, NetworkEmulation* network);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

@@ -32,7 +32,8 @@ struct ReceiveVerdict {
 
 /// Counts of one link (sender -> this host).
 struct LinkCounters {
-  std::uint64_t received = 0;  ///< datagrams that reached the decorator
+  std::uint64_t received = 0;        ///< datagrams that reached the decorator
+  std::uint64_t received_bytes = 0;  ///< their bytes
   std::uint64_t cut = 0;
   std::uint64_t lost = 0;
   std::uint64_t delayed = 0;
@@ -52,8 +53,9 @@ class Impairment {
   /// `self`: this host's name. Throws ConfigError if the scenario is invalid.
   Impairment(Scenario scenario, std::string self);
 
-  /// A datagram from `sender` ("" if not known yet) arriving at link time now_s.
-  ReceiveVerdict on_receive(const std::string& sender, double sim_s, double now_s);
+  /// A datagram of `bytes` from `sender` ("" if not known yet) arriving at link time now_s.
+  ReceiveVerdict on_receive(const std::string& sender, double sim_s, double now_s,
+                            std::size_t bytes = 0);
 
   /// True if some cap applies to what this host sends at sim_s.
   bool shaping(double sim_s) const;
