@@ -74,7 +74,7 @@ add_subdirectory(tests)
 # the executable (convoy/common/data_files.h), so the tree runs with no source checkout.
 include(GNUInstallDirs)
 install(TARGETS convoy_bench convoy_agent_main sim_server convoy_gs hull_report
-                point_latency_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+                point_latency_bench network_scenario RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(CONVOY_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/convoy-dds)
 install(DIRECTORY missions qos DESTINATION ${CONVOY_SHARE_DIR})
 install(PROGRAMS scripts/plot_convoy.py scripts/demo_dds.py scripts/bench_dds.py

@@ -94,7 +94,7 @@ def print_collisions(report):
 class Fleet:
     def __init__(self, workdir, domain, mission=DEFAULT_MISSION, warp=10.0, agents=None,
                  vehicles=None, qos=None, qos_set=None, participant_profile=None, policy=None,
-                 wrapper=None):
+                 wrapper=None, network_scenario=None):
         self.workdir = workdir
         os.makedirs(workdir, exist_ok=True)
         self.domain = domain
@@ -110,17 +110,25 @@ class Fleet:
             self.common += ["--qos-set", qos_set]
         if participant_profile:
             self.common += ["--participant-profile", participant_profile]
-        self.wrapper = list(wrapper or [])  # e.g. ["ip", "netns", "exec", NAME]
+        if network_scenario:  # in-process degradation of every process's fleet participant
+            self.common += ["--network-scenario", network_scenario]
+        # A command prefix for every process (["ip", "netns", "exec", NAME]), or a function of
+        # the process key ("sim_server", "agent_abe", "gs_log", "gs" for one-shot commands)
+        # giving each its own (a network namespace per host).
+        self.wrapper = wrapper if callable(wrapper) else list(wrapper or [])
         self.procs = {}
         self.shm_before = shm_files()  # other runs' segments: never touched
 
     # ---- processes ----
     def _start(self, key, argv, stdout=None):
         log = open(os.path.join(self.workdir, key + ".log"), "w")
-        p = subprocess.Popen(self.wrapper + argv, stdout=stdout or log, stderr=log, cwd=ROOT,
-                             start_new_session=True)
+        p = subprocess.Popen(self.wrapper_for(key) + argv, stdout=stdout or log, stderr=log,
+                             cwd=ROOT, start_new_session=True)
         self.procs[key] = (p, log)
         return p
+
+    def wrapper_for(self, key):
+        return list(self.wrapper(key)) if callable(self.wrapper) else self.wrapper
 
     def mission_args(self):
         a = ["--mission", self.mission]
@@ -151,8 +159,8 @@ class Fleet:
 
     def gs(self, *args, timeout=60):
         """Runs one convoy_gs command to completion; returns (exit code, stdout)."""
-        r = subprocess.run(self.wrapper + self.gs_argv(*args), capture_output=True, text=True,
-                           timeout=timeout, cwd=ROOT)
+        r = subprocess.run(self.wrapper_for("gs") + self.gs_argv(*args), capture_output=True,
+                           text=True, timeout=timeout, cwd=ROOT)
         return r.returncode, r.stdout + r.stderr
 
     def sim_now(self):

@@ -11,3 +11,9 @@ add_library(convoy_network_scenario src/scenario_loader.cpp)
 target_link_libraries(convoy_network_scenario PUBLIC convoy_network
                                               PRIVATE convoy_proto convoy_text_proto convoy_fleet)
 convoy_warnings(convoy_network_scenario)
+
+# The scenario checker and JSON printer (the kernel back-end reads scenarios through it).
+add_executable(network_scenario tools/network_scenario.cpp)
+target_link_libraries(network_scenario PRIVATE convoy_network_scenario CLI11::CLI11
+                                               nlohmann_json::nlohmann_json)
+convoy_warnings(network_scenario)

@@ -20,7 +20,68 @@ metrics::TrackSample interpolate(const fleet::NodeReport& a, const fleet::NodeRe
           wrap_deg_360(a.heading_deg + f * dpsi), a.speed_mps + f * (b.speed_mps - a.speed_mps)};
 }
 
+// The longest chain of fresh statuses from a fresh leader.
+std::vector<std::string> order_at(const std::map<std::string, fleet::ConvoyStatus>& latest,
+                                  double now_s, double stale_s) {
+  std::vector<std::string> best;
+  for (const auto& [name, s] : latest) {
+    if (s.role != fleet::Role::kLeader || now_s - s.stamp_s > stale_s) continue;
+    std::vector<std::string> chain{name};
+    while (true) {
+      const fleet::ConvoyStatus* next = nullptr;
+      for (const auto& [other, f] : latest) {
+        if (f.role != fleet::Role::kFollower || now_s - f.stamp_s > stale_s ||
+            f.target != chain.back() ||
+            std::find(chain.begin(), chain.end(), other) != chain.end()) {
+          continue;
+        }
+        if (next == nullptr || f.rank < next->rank) next = &f;
+      }
+      if (next == nullptr) break;
+      chain.push_back(next->vehicle);
+    }
+    if (chain.size() > best.size()) best = chain;
+  }
+  return best;
+}
+
 }  // namespace
+
+std::vector<metrics::OrderChange> order_changes(const std::vector<fleet::ConvoyStatus>& statuses,
+                                                const std::vector<std::string>& chain,
+                                                double min_lasting_s, double stale_s) {
+  std::vector<metrics::OrderChange> out;
+  std::map<std::string, fleet::ConvoyStatus> latest;
+  std::vector<std::string> current;  // the order in force (empty: the chain not formed yet)
+  std::vector<std::string> candidate;
+  double candidate_since_s = 0.0;
+  const auto index_of = [&chain](const std::string& name) {
+    return static_cast<std::size_t>(std::find(chain.begin(), chain.end(), name) - chain.begin());
+  };
+  for (const fleet::ConvoyStatus& s : statuses) {
+    latest[s.vehicle] = s;
+    std::vector<std::string> now = order_at(latest, s.stamp_s, stale_s);
+    now.erase(std::remove_if(now.begin(), now.end(),
+                             [&](const std::string& n) { return index_of(n) >= chain.size(); }),
+              now.end());
+    if (current.empty()) {
+      if (now == chain) current = now;
+      continue;
+    }
+    if (now != candidate) {
+      candidate = now;
+      candidate_since_s = s.stamp_s;
+    }
+    if (candidate != current && s.stamp_s - candidate_since_s >= min_lasting_s) {
+      metrics::OrderChange c;
+      c.t_s = candidate_since_s;
+      for (const std::string& n : candidate) c.order.push_back(index_of(n));
+      out.push_back(std::move(c));
+      current = candidate;
+    }
+  }
+  return out;
+}
 
 metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -28,12 +89,14 @@ metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& opt
   double end_s = -1.0;
   std::vector<std::string> chain;
   std::map<std::string, std::vector<fleet::NodeReport>> reports;
+  std::vector<fleet::ConvoyStatus> statuses;
   for (const LoggedMessage& m : log.messages) {
     if (const auto* t = std::get_if<fleet::Task>(&m.message)) {
       if (t->kind == fleet::TaskKind::kWaypoint && start_s < 0.0) start_s = t->posted_s;
       if (t->chain.size() > chain.size()) chain = t->chain;
     } else if (const auto* s = std::get_if<fleet::ConvoyStatus>(&m.message)) {
       if (end_s < 0.0 && s->route_complete) end_s = s->stamp_s;
+      statuses.push_back(*s);
     } else if (const auto* n = std::get_if<fleet::NodeReport>(&m.message)) {
       reports[n->vehicle].push_back(*n);
     }
@@ -89,7 +152,9 @@ metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& opt
     mp.ideal_range_m = r.ideal_range_m;
     const std::vector<metrics::VehicleTrack> ordered(
         r.tracks.begin(), r.tracks.begin() + static_cast<std::ptrdiff_t>(chain.size()));
-    r.metrics = metrics::compute_convoy_metrics(ordered, mp);
+    std::stable_sort(statuses.begin(), statuses.end(),
+                     [](const auto& a, const auto& b) { return a.stamp_s < b.stamp_s; });
+    r.metrics = metrics::compute_convoy_metrics(ordered, mp, order_changes(statuses, chain));
   }
   // The run's own wall time, from its warp (the report's computing time otherwise).
   r.wall_seconds =

@@ -251,6 +251,23 @@ int status(Station& station, const StatusArgs& a) {
   return 0;
 }
 
+// One line "SIM_S WARP" per period while the sim clock runs: the kernel network back-end
+// schedules the scenario's phases on it.
+int clock(Station& station, const StatusArgs& a) {
+  GroundStation& gs = station.get();
+  double last = -1.0;
+  while (!convoy::shutdown_requested()) {
+    const double now = gs.now_s(60.0);
+    if (now != last) {
+      std::printf("%.3f %.3f\n", now, gs.warp());
+      std::fflush(stdout);
+      last = now;
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(a.period_s));
+  }
+  return 0;
+}
+
 int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
   const auto m = mission_of(s);
   GroundStation& gs = station.get();
@@ -451,6 +468,12 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
   st->add_flag("--until-complete", sa.until_complete, "exit when the leader's route is complete");
   st->add_option("--period-s", sa.period_s, "refresh period, wall seconds")
       ->check(CLI::Range(0.1, 60.0));
+  StatusArgs ka;
+  ka.period_s = 0.2;
+  auto* ck = app.add_subcommand("clock", "print \"SIM_S WARP\" as the sim clock runs");
+  ck->add_option("--period-s", ka.period_s, "wall seconds between lines")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 60.0));
   auto* lg = app.add_subcommand("log", "record every fleet topic to a protobuf log");
   lg->add_option("--out", la.out, "log file")->required();
   lg->add_flag("--until-complete", la.until_complete,
@@ -498,6 +521,7 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
   if (*cv) return task_convoy(station, s, ta);
   if (*st) return status(station, sa);
   if (*lg) return log_fleet(station, s, la);
+  if (*ck) return clock(station, ka);
   if (*rp) return report(ra);
   if (*dp) return dump(ra);
   if (*halt) return ground_command(station, s, convoy::fleet::GroundCommandKind::kHalt, ca);

@@ -164,6 +164,20 @@ TEST(Agent, ALostSignalFromTheNetworkActsAtOnce) {
   EXPECT_EQ(trio.agents[2]->auction().chain(), (std::vector<std::string>{"a", "c"}));
 }
 
+TEST(Agent, AVehicleCutOffAndHeardAgainIsNoLongerLost) {
+  Trio trio;
+  Agent& a = *trio.agents[0];
+  Agent& c = *trio.agents[2];
+  trio.run(10.0, {true, false, true});  // b cut off for longer than the 8 s timeout
+  ASSERT_EQ(c.lost_peers(), (std::vector<std::string>{"b"}));
+  ASSERT_EQ(c.snapshot().target, "a");
+  trio.run(1.0, {true, true, true});  // b is heard again: a contact, no longer lost
+  EXPECT_TRUE(c.lost_peers().empty());
+  EXPECT_TRUE(a.lost_peers().empty());
+  // Its reports count again: a newer auction may place it (AuctionEngine restore_vehicle).
+  EXPECT_EQ(c.auction().rank_of("b"), -1);  // not in its old place
+}
+
 TEST(Agent, WhenTheLeaderIsLostTheNextVehicleLeadsTheRoute) {
   Trio trio;
   Agent& b = *trio.agents[1];

@@ -154,6 +154,29 @@ TEST(AuctionEngine, ALostVehicleLeavesTheChainForGood) {
   EXPECT_EQ(c.chain().size(), 2u);
 }
 
+TEST(AuctionEngine, ARestoredVehicleComesBackOnlyThroughANewerTask) {
+  auto vehicles =
+      run({{"a", {0.0, 10.0, 180.0}}, {"b", {20.0, 0.0, 90.0}}, {"c", {0.0, -30.0, 0.0}}});
+  AuctionEngine& c = *vehicles[2].engine;
+  ASSERT_EQ(c.chain(), (std::vector<std::string>{"a", "b", "c"}));
+  c.remove_vehicle("b");
+  c.restore_vehicle("b");  // heard again
+  fleet::Task old;         // what was posted before: b's old place, gone
+  old.task_id = 2;
+  old.kind = fleet::TaskKind::kConvoy;
+  old.chain = {"a", "b", "c"};
+  c.on_task(old);
+  EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "c"}));
+  fleet::Task newer = old;  // b won a newer auction, at the tail
+  newer.task_id = 50;
+  newer.chain = {"a", "c", "b"};
+  c.on_task(newer);
+  EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "c", "b"}));
+  c.restore_vehicle("c");  // never itself, and a vehicle never removed: no effect
+  c.restore_vehicle("a");
+  EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "c", "b"}));
+}
+
 TEST(AuctionEngine, TheTailReopensTheConvoyForALateVehicle) {
   AuctionParams p;
   p.reopen_period_s = 5.0;

@@ -17,7 +17,7 @@ convoy_warnings(inject_faults)
 
 # Whole-system runs: sim_server, agents and ground stations as separate processes over DDS
 # (loopback, domains of their own, time warp 20), one at a time.
-foreach(scenario nominal faults lossy)
+foreach(scenario nominal faults)
   add_test(NAME dds_convoy_${scenario}
            COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_convoy_dds.py ${scenario}
                    --out ${CMAKE_BINARY_DIR}/test-out/dds_${scenario})

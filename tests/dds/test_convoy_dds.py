@@ -8,11 +8,8 @@ processes on this machine (loopback and shared memory only, domains of their own
   faults   a vehicle that starts late still gets the task and its points and joins; killing
            the ground station does not stop the convoy; killing a follower's target makes
            that follower re-target the vehicle ahead and close the gap.
-  lossy    every process in a network namespace of the test's own, where nftables drops
-           LOSS_PERCENT % of the fleet domain's UDP packets at random (discovery and data) and
-           none of the vehicle bus's; with the lossy_radio QoS set the convoy still forms, has
-           no collision and the followers are in range LOSSY_IN_RANGE of the time by their own
-           statuses.
+
+Degraded networks are the network suite's (tests/network/test_network_cells.py).
 
 Every process is stopped at the end (SIGINT, then SIGKILL) and shared memory left by killed
 processes is removed; the test fails if any of its processes or /dev/shm files outlive it.
@@ -33,9 +30,6 @@ import convoy_fleet  # noqa: E402
 WARP_SCALE = float(os.environ.get("CONVOY_TEST_WARP_SCALE", "1"))
 WARP = 20.0 * WARP_SCALE
 PTIC_TOLERANCE = 0.10  # |PTIC(all) over DDS - PTIC(all) of convoy_bench|, one lap
-LOSS_PERCENT = 20
-LOSSY_IN_RANGE = 0.5  # followers' own in-range share; measured 0.64-0.65 (0.75 without loss)
-LOSSY_WARP = 10.0 * WARP_SCALE
 FAILURES = []
 
 
@@ -169,86 +163,18 @@ def faults(out, domain):
                      if closed else ""))
 
 
-def nft_counters(ns):
-    text = subprocess.run(["ip", "netns", "exec", ns, "nft", "list", "table", "inet", "convoy"],
-                          capture_output=True, text=True).stdout
-    out = {}
-    for line in text.splitlines():
-        if "comment" in line and "packets" in line:
-            name = line.split('comment "')[1].split('"')[0]
-            out[name] = int(line.split("packets ")[1].split()[0])
-    return out
-
-
-def lossy(out, domain):
-    ns = "convoy_lossy_%d" % os.getpid()
-    fleet_lo, bus_lo = 7400 + 250 * domain, 7400 + 250 * (domain + 1)
-    subprocess.run(["ip", "netns", "add", ns], check=True)
-    try:
-        subprocess.run(["ip", "-n", ns, "link", "set", "lo", "up"], check=True)
-        rules = """
-table inet convoy {
-  chain out {
-    type filter hook output priority 0; policy accept;
-    udp dport %d-%d numgen random mod 100 < %d counter drop comment "fleet_dropped"
-    udp dport %d-%d counter comment "fleet_passed"
-    udp dport %d-%d counter comment "bus_passed"
-  }
-}
-""" % (fleet_lo, fleet_lo + 249, LOSS_PERCENT, fleet_lo, fleet_lo + 249, bus_lo, bus_lo + 249)
-        subprocess.run(["ip", "netns", "exec", ns, "nft", "-f", "-"], input=rules, text=True,
-                       check=True)
-        # Warp 10: DDS repairs lost samples in wall time, the auction's bid window is 2 sim s.
-        fleet = convoy_fleet.Fleet(os.path.join(out, "processes"), domain, warp=LOSSY_WARP,
-                                   qos_set="lossy_radio", wrapper=["ip", "netns", "exec", ns])
-        log_path = os.path.join(out, "fleet.log")
-        try:
-            # Discovery over the lossy fleet takes a few seconds: the task waits until every
-            # vehicle hears the others (the hulls hold still until then).
-            print(convoy_fleet.run_convoy(fleet, log_path, laps=1, hold_s=2.0), flush=True)
-            fleet.wait("gs_log", timeout=600)
-        finally:
-            fleet.stop()
-        counts = nft_counters(ns)
-    finally:
-        subprocess.run(["ip", "netns", "del", ns], check=False)
-    dropped, passed = counts.get("fleet_dropped", 0), counts.get("fleet_passed", 0)
-    print("fleet packets dropped %d of %d (%.1f %%), vehicle-bus packets %d, none dropped"
-          % (dropped, dropped + passed, 100.0 * dropped / max(1, dropped + passed),
-             counts.get("bus_passed", 0)))
-    check(dropped > 0 and abs(100.0 * dropped / max(1, dropped + passed) - LOSS_PERCENT) < 5,
-          "about %d %% of the fleet's packets were dropped" % LOSS_PERCENT)
-    check(counts.get("bus_passed", 0) > 0, "the vehicle bus ran untouched")
-    dds = convoy_fleet.report_json(log_path)
-    bench = bench_ptic(1)
-    print("DDS run, %d %% fleet loss: PTIC(all) %.3f  I_s %.3f  I_t %.3f  collisions %d  chain %s"
-          % (LOSS_PERCENT, dds["all"]["ptic"], dds["all"]["I_s"], dds["all"]["I_t"],
-             dds["collisions"], " > ".join(dds["chain"])))
-    print("convoy_bench without loss: PTIC(all) %.3f (a lost bid can change the order, and the "
-          "metric's all-at-once PTIC then varies from run to run)" % bench["all"]["ptic"])
-    check(dds["convoy_formed"], "the convoy formed by auction over the lossy fleet network")
-    convoy_fleet.print_collisions(dds)
-    check(dds["collisions"] == 0, "no collision")
-    # Convoying, by the followers' own account (their statuses: |r_e| <= 4 m on their trail).
-    followers = [s for s in convoy_fleet.dump_records(log_path, "status")
-                 if s.get("role") == "follower"]
-    share = sum(1 for s in followers if s.get("in_range")) / max(1, len(followers))
-    check(share >= LOSSY_IN_RANGE, "followers in range %.0f %% of their status reports (floor "
-          "%.0f %%)" % (100 * share, 100 * LOSSY_IN_RANGE))
-
-
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("scenario", choices=["nominal", "faults", "lossy"])
+    ap.add_argument("scenario", choices=["nominal", "faults"])
     ap.add_argument("--out", required=True)
     ap.add_argument("--domain", type=int, default=None)
     a = ap.parse_args()
     domain = (a.domain if a.domain is not None
-              else {"nominal": 60, "faults": 64, "lossy": 68}[a.scenario])
+              else {"nominal": 60, "faults": 64}[a.scenario])
     os.makedirs(a.out, exist_ok=True)
     shm_before = convoy_fleet.shm_files()
     start = time.time()
-    {"nominal": nominal, "faults": faults, "lossy": lossy}[a.scenario](a.out, domain)
+    {"nominal": nominal, "faults": faults}[a.scenario](a.out, domain)
     convoy_fleet.check_clean(check, domain, shm_before)
     print("%s: %.0f s wall, %d failure(s)" % (a.scenario, time.time() - start, len(FAILURES)))
     return 1 if FAILURES else 0

@@ -68,7 +68,15 @@ void Agent::handle(const fleet::FleetMessage& message) {
   } else if (const auto* e = std::get_if<fleet::NeighbourError>(&message)) {
     convoy_pd_->receive_neighbour_error(*e);
   } else if (const auto* n = std::get_if<fleet::NodeReport>(&message)) {
-    if (n->vehicle == params_.name || lost_.count(n->vehicle) != 0) return;
+    if (n->vehicle == params_.name) return;
+    const auto lost = lost_.find(n->vehicle);
+    if (lost != lost_.end()) {
+      // Heard again after it was declared lost: it was cut off, not dead. It is a contact
+      // again and may join the convoy again by auction (its old place is gone).
+      if (n->stamp_s <= lost->second.stamp_s) return;  // an old report still in flight
+      lost_.erase(lost);
+      auction_.restore_vehicle(n->vehicle);
+    }
     helm::Contact& c = contacts_[n->vehicle];
     if (n->stamp_s < c.stamp_s) return;  // out of order
     c = helm::Contact{n->vehicle, n->x_m, n->y_m, n->heading_deg, n->speed_mps, n->stamp_s};

@@ -25,13 +25,16 @@ AuctionEngine::AuctionEngine(std::string self, const AuctionParams& params)
   params_.validate();
 }
 
-void AuctionEngine::learn_chain(const std::vector<std::string>& chain_in) {
+void AuctionEngine::learn_chain(const std::vector<std::string>& chain_in, std::uint32_t task_id) {
   for (const auto& v : void_chains_) {
     if (starts_with(chain_in, v)) return;
   }
   std::vector<std::string> chain;
   for (const std::string& n : chain_in) {
-    if (std::find(removed_.begin(), removed_.end(), n) == removed_.end()) chain.push_back(n);
+    if (std::find(removed_.begin(), removed_.end(), n) != removed_.end()) continue;
+    const auto back = restored_after_task_.find(n);
+    if (back != restored_after_task_.end() && task_id <= back->second) continue;  // its old place
+    chain.push_back(n);
   }
   if (chain.size() > chain_.size()) chain_ = chain;
 }
@@ -40,6 +43,13 @@ void AuctionEngine::remove_vehicle(const std::string& name) {
   if (name == self_ || std::find(removed_.begin(), removed_.end(), name) != removed_.end()) return;
   removed_.push_back(name);
   chain_.erase(std::remove(chain_.begin(), chain_.end(), name), chain_.end());
+}
+
+void AuctionEngine::restore_vehicle(const std::string& name) {
+  const auto it = std::find(removed_.begin(), removed_.end(), name);
+  if (it == removed_.end() || name == self_) return;
+  removed_.erase(it);
+  restored_after_task_[name] = max_task_id_;
 }
 
 void AuctionEngine::leave() {
@@ -65,7 +75,7 @@ int AuctionEngine::rank_of(const std::string& name) const {
 void AuctionEngine::recompute_chain() {
   chain_.clear();
   for (const auto& [id, a] : auctions_) {
-    if (!a.voided) learn_chain(a.task.chain);
+    if (!a.voided) learn_chain(a.task.chain, a.task.task_id);
   }
 }
 
@@ -109,7 +119,8 @@ void AuctionEngine::on_task(const fleet::Task& task) {
   for (const auto& v : void_chains_) {
     if (starts_with(task.chain, v)) return;
   }
-  learn_chain(task.chain);
+
+  learn_chain(task.chain, task.task_id);
   max_task_id_ = std::max(max_task_id_, task.task_id);
   if (!route_ && !task.points.empty()) route_ = task;
   if (auctions_.count(task.task_id) != 0) return;  // a re-post
@@ -178,7 +189,7 @@ AuctionEngine::Step AuctionEngine::tick(double now_s, const Pose& pose) {
     won.target = won.leader ? std::string() : a.task.target;
     won.rank = static_cast<int>(won.chain.size());
     won.chain.push_back(self_);
-    learn_chain(won.chain);
+    learn_chain(won.chain, a.task.task_id);
 
     fleet::Task next;
     next.task_id = std::max(id, max_task_id_) + 1;

@@ -150,9 +150,25 @@ SeparationSummary measure_separation(const std::vector<VehicleTrack>& tracks,
 }
 
 ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_order,
-                                     const MetricsParams& params) {
+                                     const MetricsParams& params,
+                                     const std::vector<OrderChange>& changes) {
   params.validate();
   validate_tracks(convoy_order);
+  for (std::size_t c = 0; c < changes.size(); ++c) {
+    std::vector<bool> seen(convoy_order.size(), false);
+    if (c > 0 && changes[c].t_s < changes[c - 1].t_s) {
+      throw std::invalid_argument("convoy metrics: order changes out of time order at change " +
+                                  std::to_string(c));
+    }
+    for (const std::size_t v : changes[c].order) {
+      if (v >= convoy_order.size() || seen[v]) {
+        throw std::invalid_argument(
+            "convoy metrics: order change " + std::to_string(c) + " names track " +
+            std::to_string(v) + (v >= convoy_order.size() ? ", which does not exist" : " twice"));
+      }
+      seen[v] = true;
+    }
+  }
 
   const std::size_t vehicles = convoy_order.size();
   const std::size_t followers = vehicles - 1;
@@ -169,8 +185,13 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
 
   const TrackSample& first = leader.samples.front();
   LeaderTrail trail(first.x_m, first.y_m, first.heading_deg, first.speed_mps);
+  // Projections and arcs are per vehicle (track index); r_e per position in the current order.
   std::vector<TrailProjection> projection(vehicles);
   std::vector<double> arc_m(vehicles, 0.0);
+  std::vector<std::size_t> order(vehicles);
+  for (std::size_t v = 0; v < vehicles; ++v) order[v] = v;
+  std::size_t next_change = 0;
+  bool fresh = true;  // project every vehicle onto the whole trail at this sample
   std::vector<std::size_t> in_range_count(followers, 0);
   std::vector<double> sum_abs_re(followers, 0.0);
   std::vector<double> max_abs_re(followers, 0.0);
@@ -178,39 +199,66 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
   std::size_t all_in_range_count = 0;
 
   for (std::size_t i = 0; i < samples; ++i) {
-    const TrackSample& lead = leader.samples[i];
+    const double t_s = leader.samples[i].t_s;
+    while (next_change < changes.size() && changes[next_change].t_s <= t_s + 1e-9) {
+      const std::vector<std::size_t>& next = changes[next_change++].order;
+      if (!next.empty() && next.front() != order.front()) {
+        // A new leader: its whole track so far is the trail.
+        const VehicleTrack& lead = convoy_order[next.front()];
+        trail = LeaderTrail(lead.samples[0].x_m, lead.samples[0].y_m, lead.samples[0].heading_deg,
+                            lead.samples[0].speed_mps);
+        for (std::size_t j = 1; j < i; ++j) {
+          trail.extend(lead.samples[j].x_m, lead.samples[j].y_m, lead.samples[j].speed_mps);
+        }
+        fresh = true;
+      }
+      order = next;
+    }
+    if (order.empty()) order.push_back(0);
+    const TrackSample& lead = convoy_order[order.front()].samples[i];
     if (i > 0) trail.extend(lead.x_m, lead.y_m, lead.speed_mps);
-    arc_m[0] = trail.end_arc_m();
+    arc_m[order.front()] = trail.end_arc_m();
 
-    bool all_in = true;
-    for (std::size_t k = 1; k < vehicles; ++k) {
-      const TrackSample& me = convoy_order[k].samples[i];
-      if (i == 0) {
-        projection[k] = trail.project_global(me.x_m, me.y_m);
+    for (std::size_t v = 0; v < vehicles; ++v) {
+      if (v == order.front()) continue;
+      const TrackSample& me = convoy_order[v].samples[i];
+      if (fresh) {
+        projection[v] = trail.project_global(me.x_m, me.y_m);
       } else {
         // Widen the window by the step so a coarsely sampled vehicle cannot outrun it.
         const double w =
-            params.projection_window_m + distance_m(convoy_order[k].samples[i - 1], me);
+            params.projection_window_m + distance_m(convoy_order[v].samples[i - 1], me);
         const std::optional<double> heading = me.speed_mps >= params.heading_gate_speed_mps
                                                   ? std::optional<double>(me.heading_deg)
                                                   : std::nullopt;
-        projection[k] = trail.project_near(me.x_m, me.y_m, projection[k], w, w, heading);
+        projection[v] = trail.project_near(me.x_m, me.y_m, projection[v], w, w, heading);
       }
-      arc_m[k] = projection[k].arc_m;
+      arc_m[v] = projection[v].arc_m;
+    }
+    fresh = false;
 
+    bool all_in = true;
+    for (std::size_t k = 1; k < vehicles; ++k) {
       const std::size_t f = k - 1;
-      const double r_e = (arc_m[k - 1] - arc_m[k]) - r_d;
-      const double u_e = trail.speed_at(projection[k]) - me.speed_mps;
+      if (k >= order.size()) {  // nobody at this position now
+        out.series[f].push_back({t_s, 0.0, 0.0, 0.0, false});
+        all_in = false;
+        continue;
+      }
+      const std::size_t v = order[k];
+      const TrackSample& me = convoy_order[v].samples[i];
+      const double r_e = (arc_m[order[k - 1]] - arc_m[v]) - r_d;
+      const double u_e = trail.speed_at(projection[v]) - me.speed_mps;
       const bool in_range = std::abs(r_e) <= params.in_range_tolerance_m &&
-                            projection[k].cross_track_m <= params.max_cross_track_m;
-      out.series[f].push_back({lead.t_s, r_e, u_e, projection[k].cross_track_m, in_range});
+                            projection[v].cross_track_m <= params.max_cross_track_m;
+      out.series[f].push_back({t_s, r_e, u_e, projection[v].cross_track_m, in_range});
       sum_abs_re[f] += std::abs(r_e);
       max_abs_re[f] = std::max(max_abs_re[f], std::abs(r_e));
       sum_abs_ue[f] += std::abs(u_e);
       if (in_range) ++in_range_count[f];
       all_in = all_in && in_range;
     }
-    out.times_s.push_back(lead.t_s);
+    out.times_s.push_back(t_s);
     out.all_in_range.push_back(all_in);
     if (all_in) ++all_in_range_count;
   }

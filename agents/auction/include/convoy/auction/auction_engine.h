@@ -75,6 +75,10 @@ class AuctionEngine {
 
   /// Takes `name` out of the chain (and out of every chain heard later).
   void remove_vehicle(const std::string& name);
+  /// A removed vehicle is heard again (it was cut off, not dead): it may join again, by a new
+  /// auction. Chains of the tasks known so far still leave it out (its old place is gone);
+  /// those of newer tasks may hold it.
+  void restore_vehicle(const std::string& name);
   /// This vehicle leaves the convoy for good (a return command): out of its own chain, and it
   /// bids on, wins and posts nothing from now on.
   void leave();
@@ -94,7 +98,7 @@ class AuctionEngine {
     bool closed = false;
     bool voided = false;  ///< a conflicting claim won: no winner, chain ignored
   };
-  void learn_chain(const std::vector<std::string>& chain);
+  void learn_chain(const std::vector<std::string>& chain, std::uint32_t task_id);
   /// Two claims of the same place: keeps the first issuer by name, voids the other.
   void resolve_conflict(const fleet::Task& incoming);
   void recompute_chain();
@@ -107,6 +111,7 @@ class AuctionEngine {
   bool complete_ = false;
   std::vector<std::string> chain_;
   std::vector<std::string> removed_;
+  std::map<std::string, std::uint32_t> restored_after_task_;  ///< restored: task id then
   std::uint32_t max_task_id_ = 0;
   double last_issued_close_s_ = -1.0;  ///< when the last task this vehicle posted closed
   std::optional<fleet::Task> route_;   ///< the route, from the tasks heard

@@ -119,11 +119,27 @@ struct ConvoyMetrics {
   std::vector<double> times_s;                   ///< per sample
 };
 
+/// From t_s on, the convoy runs in `order` (indices into the tracks; order[0] leads), e.g.
+/// after a vehicle cut off from the network rejoined at the tail, or a follower took over the
+/// route from a lost leader. Position k is then measured against whoever is at k-1 in that
+/// order; a position the order does not fill is out of range. When the leader changes, the
+/// trail becomes the new leader's whole track (it drove the old leader's trail before) and every
+/// vehicle is projected onto it afresh.
+struct OrderChange {
+  double t_s = 0.0;
+  std::vector<std::size_t> order;
+};
+
 /// Computes every metric of one run in O(samples x (vehicles^2 + window)). Validates params
 /// (ConfigError) and throws std::invalid_argument, naming the track and sample, when there are
 /// fewer than 2 tracks, no samples, sample counts or times that differ between tracks (by more
-/// than 1e-6 s), times that do not strictly increase, or a non-finite sample field.
+/// than 1e-6 s), times that do not strictly increase, or a non-finite sample field; and when a
+/// change's order names a track twice or one that does not exist, or changes are not in time
+/// order. Without changes the order is the tracks' own throughout. Followers' metrics are per
+/// position k: followers[k-1].name is the vehicle at k in the initial order; I_s and I_t are
+/// those of the tracks in the initial order.
 ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_order,
-                                     const MetricsParams& params);
+                                     const MetricsParams& params,
+                                     const std::vector<OrderChange>& changes = {});
 
 }  // namespace convoy::metrics
