@@ -105,6 +105,7 @@ class KernelNetwork:
         self.addr = {h: SUBNET % (domain % 250, i + 1) for i, h in enumerate(self.hosts)}
         self.fleet_ports = "%d-%d" % (7400 + 250 * domain, 7400 + 250 * domain + 249)
         self.applied = {}
+        self.totals = {h: {} for h in self.hosts}  # counters of tables already replaced
         self.switches = 0
         self._stop = threading.Event()
         self._thread = None
@@ -169,6 +170,9 @@ class KernelNetwork:
     def _apply_host(self, h, drops, caps):
         """drops: (senders, probability or None for a cut); caps: (kbit_per_s, bucket, queue_ms)."""
         ns = self.ns[h]
+        for name, (pk, by) in self._read(h).items():  # the table is replaced: keep its counts
+            prev = self.totals[h].get(name, (0, 0))
+            self.totals[h][name] = (prev[0] + pk, prev[1] + by)
         lines = ["table inet convoy {",
                  " chain in {", "  type filter hook input priority 0; policy accept;"]
         for senders, p in drops:
@@ -304,20 +308,28 @@ class KernelNetwork:
             f.write("\n".join(out) + "\n")
         return path
 
+    def _read(self, h):
+        text = run(["ip", "netns", "exec", self.ns[h], "nft", "list", "table", "inet", "convoy"],
+                   check=False)
+        c = {}
+        for line in text.splitlines():
+            if "comment" in line and "packets" in line:
+                name = line.split('comment "')[1].split('"')[0]
+                words = line.split()
+                pk = int(words[words.index("packets") + 1])
+                by = int(words[words.index("bytes") + 1])
+                prev = c.get(name, (0, 0))
+                c[name] = (prev[0] + pk, prev[1] + by)
+        return c
+
     def counters(self):
-        """Per host: packets and bytes the fleet sent and received, and what the rules dropped."""
+        """Per host, (packets, bytes) by rule: "fleet_in", "fleet_out" (IP bytes of the fleet
+        domain received and sent), "cut" and "lost" (dropped on arrival)."""
         out = {}
         for h in self.hosts:
-            text = run(["ip", "netns", "exec", self.ns[h], "nft", "list", "table", "inet",
-                        "convoy"], check=False)
-            c = {}
-            for line in text.splitlines():
-                if "comment" in line and "packets" in line:
-                    name = line.split('comment "')[1].split('"')[0]
-                    words = line.split()
-                    pk = int(words[words.index("packets") + 1])
-                    by = int(words[words.index("bytes") + 1])
-                    prev = c.get(name, (0, 0))
-                    c[name] = (prev[0] + pk, prev[1] + by)
+            c = dict(self.totals[h])
+            for name, (pk, by) in self._read(h).items():
+                prev = c.get(name, (0, 0))
+                c[name] = (prev[0] + pk, prev[1] + by)
             out[h] = c
         return out

@@ -26,6 +26,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import convoy_fleet  # noqa: E402
+import network_kernel  # noqa: E402
 
 QOS_SETS = ["default", "lossy_radio"]
 NAMES = ["abe", "ben", "cal", "deb", "eve"]
@@ -153,32 +154,47 @@ def noticed_lost_s(workdir, cut_start_s, cut_hosts):
     return first
 
 
-def run_cell(cell, qos_set, out, domain, warp):
-    work = os.path.join(out, "cells", "%s.%s" % (cell["name"], qos_set))
+def run_cell(cell, qos_set, out, domain, warp, backend="inprocess"):
+    work = os.path.join(out, "cells", "%s.%s%s" % (cell["name"], qos_set,
+                                                   ".kernel" if backend == "kernel" else ""))
     os.makedirs(work, exist_ok=True)
     scenario = os.path.join(work, "scenario.pbtxt")
     with open(scenario, "w") as f:
         f.write(cell["scenario"])
     agents = cell["agents"]
+    names = vehicle_names(agents)
+    net = None
+    kwargs = {"network_scenario": scenario}
+    if backend == "kernel":
+        net = network_kernel.KernelNetwork(names + ["ground_station", "sim_server"], domain, warp)
+        net.apply(network_kernel.load_scenario(scenario), 0.0)
+        kwargs = {"network_scenario": net.process_scenario(scenario, work),
+                  "wrapper": net.wrapper, "participant_profile": "convoy_participant_udp"}
     fleet = convoy_fleet.Fleet(os.path.join(work, "processes"), domain, warp=warp,
-                               agents=agents if agents != 5 else None,
-                               vehicles=vehicle_names(agents),
-                               qos_set=None if qos_set == "default" else qos_set,
-                               network_scenario=scenario)
+                               agents=agents if agents != 5 else None, vehicles=names,
+                               qos_set=None if qos_set == "default" else qos_set, **kwargs)
     log_path = os.path.join(work, "fleet.log")
     start = time.time()
     error = None
     discovery_s = None
+    kernel_counts = {}
     try:
         convoy_fleet.run_convoy(fleet, log_path, laps=cell["laps"], hold_s=1.0 + 0.1 * agents)
         discovery_s = time.time() - start
+        if net is not None:
+            net.follow(scenario, fleet.gs_argv("clock"))
         fleet.wait("gs_log", timeout=3600)
+        if net is not None:
+            kernel_counts = net.counters()
+            error = net.error
     except Exception as e:  # a cell that cannot even start is a result, not a crash
         error = str(e)
     finally:
         fleet.stop()
+        if net is not None:
+            net.close()
     row = {"cell": cell["name"], "group": cell["group"], "x": cell["x"], "qos_set": qos_set,
-           "agents": agents, "laps": cell["laps"], "warp": warp,
+           "backend": backend, "agents": agents, "laps": cell["laps"], "warp": warp,
            "wall_s": round(time.time() - start, 1), "error": error,
            "discovery_wall_s": round(discovery_s, 2) if discovery_s else None}
     if error:
@@ -195,6 +211,12 @@ def run_cell(cell, qos_set, out, domain, warp):
             for s in agents_st.values() if s.get("sim_s", 0) > 0]
     payload = [s["published_bytes"] / s["sim_s"] for s in agents_st.values()
                if s.get("sim_s", 0) > 0]
+    if kernel_counts:  # the kernel's own count of what left each vehicle's interface
+        sim_s = st.get("sim_server", {}).get("sim_s", 0.0) or 1.0
+        wire = [kernel_counts[v].get("fleet_out", (0, 0))[1] / sim_s for v in names
+                if v in kernel_counts]
+        row["kernel_dropped"] = sum(c.get("cut", (0, 0))[0] + c.get("lost", (0, 0))[0]
+                                    for c in kernel_counts.values())
     row.update({
         "wire_bytes_per_sim_s_per_vehicle": sum(wire) / len(wire) if wire else None,
         "payload_bytes_per_sim_s_per_vehicle": sum(payload) / len(payload) if payload else None,
@@ -299,6 +321,9 @@ def main():
     ap.add_argument("--qos-sets", nargs="+", default=QOS_SETS)
     ap.add_argument("--laps", type=int, default=2)
     ap.add_argument("--warp", type=float, default=10.0)
+    ap.add_argument("--backend", choices=["inprocess", "kernel"], default="inprocess",
+                    help="degrade in-process (the transport decorator) or in the kernel "
+                         "(a network namespace per host, nftables, htb; root)")
     ap.add_argument("--domain", type=int, default=100)
     ap.add_argument("--out", default=os.path.join(convoy_fleet.OUT_ROOT, "network"))
     a = ap.parse_args()
@@ -328,7 +353,7 @@ def main():
         for qs in a.qos_sets:
             done += 1
             print("[%d/%d] %s, QoS %s ..." % (done, total, n, qs), end=" ", flush=True)
-            r = run_cell(cell, qs, a.out, a.domain, a.warp)
+            r = run_cell(cell, qs, a.out, a.domain, a.warp, a.backend)
             rows.append(r)
             print("failed: %s" % r["error"] if r.get("error") else
                   "PTIC(all) %.3f (bench %.3f), collisions %d, %s s" %
