@@ -104,6 +104,7 @@ class KernelNetwork:
         self.ns = {h: "%s_%s" % (self.tag, h) for h in self.hosts}
         self.addr = {h: SUBNET % (domain % 250, i + 1) for i, h in enumerate(self.hosts)}
         self.fleet_ports = "%d-%d" % (7400 + 250 * domain, 7400 + 250 * domain + 249)
+        self.bus_ports = "%d-%d" % (7400 + 250 * (domain + 1), 7400 + 250 * (domain + 1) + 249)
         self.applied = {}
         self.totals = {h: {} for h in self.hosts}  # counters of tables already replaced
         self.switches = 0
@@ -185,7 +186,8 @@ class KernelNetwork:
             else:
                 lines.append('  udp dport %s %s numgen random mod 1000000 < %d counter drop '
                              'comment "lost"' % (self.fleet_ports, src, round(p * 1e6)))
-        lines += ['  udp dport %s counter comment "fleet_in"' % self.fleet_ports, " }",
+        lines += ['  udp dport %s counter comment "fleet_in"' % self.fleet_ports,
+                  '  udp dport %s counter comment "bus_in"' % self.bus_ports, " }",
                   " chain out {", "  type filter hook output priority 0; policy accept;",
                   '  udp dport %s meta priority set 1:10 counter comment "fleet_out"'
                   % self.fleet_ports, " }", "}"]
@@ -324,7 +326,8 @@ class KernelNetwork:
 
     def counters(self):
         """Per host, (packets, bytes) by rule: "fleet_in", "fleet_out" (IP bytes of the fleet
-        domain received and sent), "cut" and "lost" (dropped on arrival)."""
+        domain received and sent), "cut" and "lost" (dropped on arrival), "bus_in" (the vehicle
+        bus, never dropped)."""
         out = {}
         for h in self.hosts:
             c = dict(self.totals[h])

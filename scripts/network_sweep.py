@@ -215,6 +215,7 @@ def run_cell(cell, qos_set, out, domain, warp, backend="inprocess"):
         sim_s = st.get("sim_server", {}).get("sim_s", 0.0) or 1.0
         wire = [kernel_counts[v].get("fleet_out", (0, 0))[1] / sim_s for v in names
                 if v in kernel_counts]
+        row["kernel_counts"] = kernel_counts
         row["kernel_dropped"] = sum(c.get("cut", (0, 0))[0] + c.get("lost", (0, 0))[0]
                                     for c in kernel_counts.values())
     row.update({
@@ -230,7 +231,7 @@ def run_cell(cell, qos_set, out, domain, warp, backend="inprocess"):
         cut_s, heal_s, cut_hosts = cell["cut"]
         row["back_in_range_s"] = back_in_range_s(series, heal_s)
         row["noticed_lost_s"] = noticed_lost_s(os.path.join(work, "processes"), cut_s, cut_hosts)
-        row["series"] = [(r["t"], r["vehicle"], r["r_e"]) for r in series[::4]]
+        row["series"] = [(r["t"], "k = %d" % r["k"], r["r_e"]) for r in series[::4]]
     return row
 
 
@@ -306,7 +307,7 @@ def plot(rows, out):
         ax.axhspan(-4, 4, color="green", alpha=0.1)
         ax.set_ylim(-30, 30)
         ax.set_xlabel("sim time (s)")
-        ax.set_ylabel("r_e (m)")
+        ax.set_ylabel("r_e (m) of follower k")
         ax.set_title("%s, %s" % (r["cell"], r["qos_set"]))
         ax.legend(ncol=5, fontsize=8)
         fig.tight_layout()

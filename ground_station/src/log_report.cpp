@@ -45,6 +45,9 @@ std::vector<std::string> order_at(const std::map<std::string, fleet::ConvoyStatu
   return best;
 }
 
+// Node reports come every 0.5 sim s: longer without one is a gap in the log.
+constexpr double kGapS = 2.0;
+
 }  // namespace
 
 std::vector<metrics::OrderChange> order_changes(const std::vector<fleet::ConvoyStatus>& statuses,
@@ -135,7 +138,10 @@ metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& opt
       while (j + 1 < list.size() && list[j + 1].stamp_s <= t) ++j;
       const fleet::NodeReport& a = list[j];
       const fleet::NodeReport& b = j + 1 < list.size() ? list[j + 1] : list[j];
-      track.samples.push_back(interpolate(a, b, t));
+      metrics::TrackSample sample = interpolate(a, b, t);
+      // Filled in across a silence longer than a few report periods: a gap in what was heard.
+      if (b.stamp_s - a.stamp_s > kGapS) sample.gap_s = t - a.stamp_s;
+      track.samples.push_back(sample);
     }
     return track;
   };

@@ -287,3 +287,60 @@ TEST(LogReport, LogWithoutAWaypointTaskStartsAtTheFirstNodeReport) {
 
 }  // namespace
 }  // namespace convoy::gs
+
+namespace convoy::gs {
+namespace {
+
+fleet::ConvoyStatus status_of(const std::string& vehicle, fleet::Role role,
+                              const std::string& target, int rank, double stamp_s) {
+  fleet::ConvoyStatus s;
+  s.vehicle = vehicle;
+  s.role = role;
+  s.target = target;
+  s.rank = rank;
+  s.stamp_s = stamp_s;
+  return s;
+}
+
+// Statuses every second: a > b > c up to t = 20, then a > c > b (b cut off, back at the tail).
+std::vector<fleet::ConvoyStatus> reforming_statuses() {
+  std::vector<fleet::ConvoyStatus> out;
+  for (int t = 0; t <= 40; ++t) {
+    const bool later = t > 20;
+    out.push_back(status_of("a", fleet::Role::kLeader, "", 0, t));
+    out.push_back(status_of("b", fleet::Role::kFollower, later ? "c" : "a", later ? 2 : 1, t));
+    out.push_back(status_of("c", fleet::Role::kFollower, later ? "a" : "b", later ? 1 : 2, t));
+  }
+  return out;
+}
+
+TEST(LogReportOrderChanges, AnOrderThatLastsIsAChangeAfterTheChainFormed) {
+  const auto changes = order_changes(reforming_statuses(), {"a", "b", "c"});
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_DOUBLE_EQ(changes[0].t_s, 21.0);
+  EXPECT_EQ(changes[0].order, (std::vector<std::size_t>{0, 2, 1}));
+}
+
+TEST(LogReportOrderChanges, ABriefOrderAStaleStatusAndTheFormingAreNoChange) {
+  std::vector<fleet::ConvoyStatus> s;
+  // Forming: a alone, then a > b, then a > b > c: no change, the task's chain takes over.
+  s.push_back(status_of("a", fleet::Role::kLeader, "", 0, 0.0));
+  s.push_back(status_of("b", fleet::Role::kFollower, "a", 1, 1.0));
+  s.push_back(status_of("c", fleet::Role::kFollower, "b", 2, 2.0));
+  // c reports a for one second only, then b again: too brief.
+  s.push_back(status_of("c", fleet::Role::kFollower, "a", 1, 3.0));
+  s.push_back(status_of("c", fleet::Role::kFollower, "b", 2, 4.0));
+  s.push_back(status_of("a", fleet::Role::kLeader, "", 0, 5.0));
+  s.push_back(status_of("b", fleet::Role::kFollower, "a", 1, 6.0));
+  EXPECT_TRUE(order_changes(s, {"a", "b", "c"}).empty());
+  // b falls silent: its status goes stale after 5 s and the order is a alone, lasting.
+  s.push_back(status_of("a", fleet::Role::kLeader, "", 0, 12.0));
+  s.push_back(status_of("c", fleet::Role::kFollower, "b", 2, 12.5));
+  s.push_back(status_of("a", fleet::Role::kLeader, "", 0, 15.0));
+  const auto changes = order_changes(s, {"a", "b", "c"});
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(changes[0].order, (std::vector<std::size_t>{0}));
+}
+
+}  // namespace
+}  // namespace convoy::gs

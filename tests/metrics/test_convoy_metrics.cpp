@@ -439,3 +439,50 @@ TEST(MetricsParams, BadValuesThrowNamingTheKey) {
 
 }  // namespace
 }  // namespace convoy::metrics
+
+namespace convoy::metrics {
+namespace {
+
+// Three vehicles 7 m apart on a straight line; "c" sits 7 m behind "a" and "b" 14 m: in the
+// tracks' order (a, b, c) b and c are out of range, in the re-formed order (a, c, b) both are in.
+std::vector<VehicleTrack> reordered_line(int n) {
+  return {east_track("a", n, [](int i) { return i + 0.0; }),
+          east_track("b", n, [](int i) { return i - 14.0; }),
+          east_track("c", n, [](int i) { return i - 7.0; })};
+}
+
+TEST(ConvoyMetricsOrderChanges, PositionsAreMeasuredInTheOrderInForce) {
+  const int n = 41;
+  const ConvoyMetrics fixed = compute_convoy_metrics(reordered_line(n), {});
+  EXPECT_EQ(fixed.all_ptic, 0.0);
+  const ConvoyMetrics m = compute_convoy_metrics(reordered_line(n), {}, {{20.0, {0, 2, 1}}});
+  for (int i = 0; i < n; ++i) {
+    EXPECT_EQ(m.all_in_range[static_cast<std::size_t>(i)], i >= 20) << i;
+  }
+  EXPECT_NEAR(m.series[0][30].range_error_m, 0.0, 1e-9);  // c behind a
+  EXPECT_NEAR(m.series[1][30].range_error_m, 0.0, 1e-9);  // b behind c
+  EXPECT_NEAR(m.series[0][10].range_error_m, 7.0, 1e-9);  // before: b behind a, 7 m late
+  EXPECT_DOUBLE_EQ(m.all_ptic, 21.0 / 41.0);
+}
+
+TEST(ConvoyMetricsOrderChanges, AnUnfilledPositionIsOutOfRangeAndANewLeaderLeadsTheTrail) {
+  const int n = 41;
+  // From t = 10 only c and b form the convoy (a gone): c leads, b is 7 m behind it.
+  const ConvoyMetrics m = compute_convoy_metrics(reordered_line(n), {}, {{10.0, {2, 1}}});
+  EXPECT_TRUE(m.series[0][30].in_range);  // b behind c, along c's own trail
+  EXPECT_NEAR(m.series[0][30].range_error_m, 0.0, 1e-9);
+  EXPECT_FALSE(m.series[1][30].in_range);  // nobody at position 2
+  EXPECT_EQ(m.all_ptic, 0.0);
+}
+
+TEST(ConvoyMetricsOrderChanges, BadChangesThrow) {
+  EXPECT_THROW(compute_convoy_metrics(reordered_line(5), {}, {{1.0, {0, 0}}}),
+               std::invalid_argument);
+  EXPECT_THROW(compute_convoy_metrics(reordered_line(5), {}, {{1.0, {0, 3}}}),
+               std::invalid_argument);
+  EXPECT_THROW(compute_convoy_metrics(reordered_line(5), {}, {{2.0, {0, 1, 2}}, {1.0, {0}}}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace convoy::metrics

@@ -7,9 +7,9 @@ the ground station's log, never from the agents' own in-range flags:
   loss30              in-process: 30 % random loss on every link, lossy_radio QoS
   bursts              in-process: every link cut 2 s in every 10 s from t = 60 s
   partition_follower  in-process: deb (k = 2) cut off for 30 s at t = 200 s
-  kernel_loss20       kernel: every process in a network namespace of the test's own, where
-                      nftables drops 20 % of the fleet domain's UDP packets (discovery and
-                      data) and none of the vehicle bus's
+  kernel_loss20       kernel: every host in a network namespace of its own behind a bridge,
+                      nftables dropping 20 % of the fleet domain's UDP packets each host
+                      receives (discovery and data) and none of the vehicle bus's
 
 Floors: the convoy forms, no collision (< 1 m), and PTIC(all) at least FLOOR_SHARE of
 convoy_bench's for the same mission without loss (loss30, bursts, kernel_loss20); after the
@@ -19,7 +19,6 @@ the end and the test fails if any of its processes or /dev/shm files outlive it.
 
 import argparse
 import os
-import subprocess
 import sys
 import time
 
@@ -70,51 +69,22 @@ def inprocess(name, qos_set, out, domain):
 
 
 def kernel_loss20(out, domain):
-    ns = "convoy_netloss_%d" % os.getpid()
-    fleet_lo, bus_lo = 7400 + 250 * domain, 7400 + 250 * (domain + 1)
-    subprocess.run(["ip", "netns", "add", ns], check=True)
-    log_path = os.path.join(out, "fleet.log")
-    try:
-        subprocess.run(["ip", "-n", ns, "link", "set", "lo", "up"], check=True)
-        rules = """
-table inet convoy {
-  chain out {
-    type filter hook output priority 0; policy accept;
-    udp dport %d-%d numgen random mod 100 < %d counter drop comment "fleet_dropped"
-    udp dport %d-%d counter comment "fleet_passed"
-    udp dport %d-%d counter comment "bus_passed"
-  }
-}
-""" % (fleet_lo, fleet_lo + 249, KERNEL_LOSS_PERCENT, fleet_lo, fleet_lo + 249, bus_lo,
-            bus_lo + 249)
-        subprocess.run(["ip", "netns", "exec", ns, "nft", "-f", "-"], input=rules, text=True,
-                       check=True)
-        fleet = convoy_fleet.Fleet(os.path.join(out, "processes"), domain, warp=10.0,
-                                   qos_set="lossy_radio", wrapper=["ip", "netns", "exec", ns])
-        try:
-            # The task waits on discovery (every vehicle hears the others), not a fixed sleep.
-            print(convoy_fleet.run_convoy(fleet, log_path, laps=1, hold_s=2.0), flush=True)
-            fleet.wait("gs_log", timeout=900)
-        finally:
-            fleet.stop()
-        text = subprocess.run(["ip", "netns", "exec", ns, "nft", "list", "table", "inet",
-                               "convoy"], capture_output=True, text=True).stdout
-    finally:
-        subprocess.run(["ip", "netns", "del", ns], check=False)
-    counts = {}
-    for line in text.splitlines():
-        if "comment" in line and "packets" in line:
-            counts[line.split('comment "')[1].split('"')[0]] = int(
-                line.split("packets ")[1].split()[0])
-    dropped, passed = counts.get("fleet_dropped", 0), counts.get("fleet_passed", 0)
+    """The kernel back-end: a network namespace per host behind a bridge, nftables dropping
+    20 % of what each host receives on the fleet ports, the vehicle bus untouched."""
+    cell = dict(network_sweep.cells(laps=1)["loss_20"])
+    row = network_sweep.run_cell(cell, "lossy_radio", out, domain, 10.0, backend="kernel")
+    if row.get("error"):
+        check(False, "the cell ran: " + row["error"])
+        return
+    counts = row.get("kernel_counts", {})
+    dropped = sum(c.get("lost", (0, 0))[0] for c in counts.values())
+    passed = sum(c.get("fleet_in", (0, 0))[0] for c in counts.values())
     share = 100.0 * dropped / max(1, dropped + passed)
-    check(dropped > 0 and abs(share - KERNEL_LOSS_PERCENT) < 5,
-          "%.1f %% of %d fleet packets dropped by the kernel" % (share, dropped + passed))
-    check(counts.get("bus_passed", 0) > 0, "the vehicle bus ran untouched")
-    rep = convoy_fleet.report_json(log_path)
-    row = {"cell": "kernel_loss20", "ptic_all": rep["all"]["ptic"], "I_s": rep["all"]["I_s"],
-           "collisions": rep["collisions"], "min_separation_m": rep["min_separation_m"],
-           "formed": rep["convoy_formed"], "chain": rep["chain"]}
+    check(dropped > 0 and abs(share - KERNEL_LOSS_PERCENT) < 3,
+          "%.1f %% of %d fleet packets dropped on arrival by the kernel"
+          % (share, dropped + passed))
+    bus = sum(c.get("bus_in", (0, 0))[0] for c in counts.values())
+    check(bus > 0, "the vehicle bus ran untouched (%d packets, no rule on its ports)" % bus)
     same_loss = network_sweep.bench(1, 5, loss=KERNEL_LOSS_PERCENT / 100.0)["all"]["ptic"]
     print("convoy_bench with %d %% loss on its in-memory bus: PTIC(all) %.3f"
           % (KERNEL_LOSS_PERCENT, same_loss))

@@ -97,6 +97,7 @@ double guarded_ratio(double num, double den) {
 void MetricsParams::validate(const std::string& p) const {
   require_positive(p + ".ideal_range_m", ideal_range_m);
   require_non_negative(p + ".in_range_tolerance_m", in_range_tolerance_m);
+  require_non_negative(p + ".max_gap_speed_mps", max_gap_speed_mps);
   require_non_negative(p + ".collision_distance_m", collision_distance_m);
   require_positive(p + ".projection_window_m", projection_window_m);
   require_non_negative(p + ".heading_gate_speed_mps", heading_gate_speed_mps);
@@ -226,8 +227,9 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
         projection[v] = trail.project_global(me.x_m, me.y_m);
       } else {
         // Widen the window by the step so a coarsely sampled vehicle cannot outrun it.
-        const double w =
-            params.projection_window_m + distance_m(convoy_order[v].samples[i - 1], me);
+        const double w = params.projection_window_m +
+                         distance_m(convoy_order[v].samples[i - 1], me) +
+                         me.gap_s * params.max_gap_speed_mps;
         const std::optional<double> heading = me.speed_mps >= params.heading_gate_speed_mps
                                                   ? std::optional<double>(me.heading_deg)
                                                   : std::nullopt;

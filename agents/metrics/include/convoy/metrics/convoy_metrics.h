@@ -41,6 +41,10 @@ struct TrackSample {
   double y_m = 0.0;          ///< north
   double heading_deg = 0.0;  ///< compass, clockwise from north
   double speed_mps = 0.0;
+  /// Seconds since the vehicle was last really heard when this sample is filled in across a
+  /// gap in what was recorded (a log's network cut); 0 for a heard sample. Its projection is
+  /// then searched over as much trail as it could have driven meanwhile (max_gap_speed_mps).
+  double gap_s = 0.0;
 };
 
 struct VehicleTrack {
@@ -56,6 +60,9 @@ struct MetricsParams {
   double max_cross_track_m = 11.0;    ///< farther off the trail is never in range
   /// A vehicle at least this fast projects only onto trail within 90 deg of its heading.
   double heading_gate_speed_mps = 0.3;
+  /// After a gap of gap_s, the projection window grows by gap_s times this (faster than any
+  /// hull here), so a vehicle heard again is found where it really is along the trail.
+  double max_gap_speed_mps = 3.0;
   /// Throws convoy::ConfigError naming prefix.<field> and the value.
   void validate(const std::string& prefix = "metrics") const;
 };
