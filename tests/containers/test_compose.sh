@@ -46,8 +46,13 @@ trap cleanup EXIT
 rm -rf "$out"
 mkdir -p "$out"
 echo "test_compose: building the image" >&2
-podman-compose -p "$project" -f "$compose_file" build >"$out/build.log" 2>&1 ||
-  { tail -30 "$out/build.log" >&2; echo "test_compose: image build failed" >&2; exit 1; }
+# podman-compose 1.0 exits 0 when a build step fails: check that the image is there.
+if ! podman-compose -p "$project" -f "$compose_file" build >"$out/build.log" 2>&1 ||
+   ! podman image exists localhost/convoy-dds:latest; then
+  tail -30 "$out/build.log" >&2
+  echo "test_compose: image build failed" >&2
+  exit 1
+fi
 built=$(date +%s)
 echo "test_compose: image built in $((built - started)) s; running the compose file" >&2
 podman-compose -p "$project" -f "$compose_file" up -d >"$out/up.log" 2>&1 ||
