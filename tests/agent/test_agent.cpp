@@ -190,11 +190,26 @@ TEST(Agent, WhenTheLeaderIsLostTheNextVehicleLeadsTheRoute) {
   EXPECT_EQ(c.snapshot().role, Role::kFollower);
   EXPECT_EQ(c.snapshot().target, "b");
   EXPECT_EQ(c.snapshot().rank, 1);
-  // b drives the route (from its first waypoint): its helm decides on a course, and it seeds
+  // b drives the route (from the leg it is on): its helm decides on a course, and it seeds
   // trail points for c.
   trio.run(3.0, {false, true, true});
   EXPECT_GT(b.snapshot().decision.speed_mps, 0.0);
   EXPECT_GT(c.snapshot().follow.queue_length, 0u);
+}
+
+TEST(Agent, ANewLeaderDrivesOnFromTheLegItIsOnNotBackToTheFirstPoint) {
+  Trio trio;
+  Agent& b = *trio.agents[1];
+  // The convoy is on the route's second leg, (0, 50) -> (50, 50), heading east, when its
+  // leader falls silent: b takes the lead there and heads on east.
+  for (int i = 0; i < 3; ++i) {
+    trio.navs[static_cast<std::size_t>(i)].x_m = 40.0 - 10.0 * i;
+    trio.navs[static_cast<std::size_t>(i)].y_m = 50.0;
+    trio.navs[static_cast<std::size_t>(i)].heading_deg = 90.0;
+  }
+  trio.run(10.0, {false, true, true});
+  ASSERT_EQ(b.snapshot().role, Role::kLeader);
+  EXPECT_NEAR(b.snapshot().decision.course_deg, 90.0, 15.0);
 }
 
 TEST(Agent, StatusCountsThePeersItHears) {

@@ -210,5 +210,39 @@ TEST(BhvWaypoint, AssignRestartsACompletedRoute) {
   EXPECT_TRUE(wp.tick(at(0.0, 0.0, 0.0), grid).has_objective);
 }
 
+// A 100 m square, two laps unrolled: legs 1..7 join its corners.
+const std::vector<Point2> kSquareTwice = {{0, 0},   {100, 0}, {100, 100}, {0, 100},
+                                          {0, 0},   {100, 0}, {100, 100}, {0, 100}};
+
+TEST(ResumeLeg, PicksTheNearestLegInTheLapTheProgressSays) {
+  // Halfway up the east side: leg 2 in the first lap (150 m driven), leg 6 in the second.
+  EXPECT_EQ(resume_leg(kSquareTwice, {101.0, 50.0}, 150.0), 2u);
+  EXPECT_EQ(resume_leg(kSquareTwice, {101.0, 50.0}, 550.0), 6u);
+  // A progress estimate 40 m off still tells the laps apart ...
+  EXPECT_EQ(resume_leg(kSquareTwice, {101.0, 50.0}, 510.0), 6u);
+  // ... and does not pull a vehicle onto a leg 20 m further away.
+  EXPECT_EQ(resume_leg(kSquareTwice, {50.0, 99.0}, 200.0), 3u);
+}
+
+TEST(ResumeLeg, BeforeTheFirstPointIsTheLeadIn) {
+  EXPECT_EQ(resume_leg(kSquareTwice, {-20.0, -5.0}, 0.0), 0u);
+  EXPECT_EQ(resume_leg({}, {0.0, 0.0}, 0.0), 0u);
+}
+
+TEST(BhvWaypoint, ResumeDrivesOnFromTheLegItIsOn) {
+  // A vehicle on the second leg of the square, heading north: it carries on north to
+  // (100, 100) along the track line x = 100, instead of turning back to the first point.
+  Drive d(params({{0, 0}}), 100.0, 40.0);
+  d.wp->resume({{0, 0}, {100, 0}, {100, 100}, {0, 100}}, 1, 1.2, {100.0, 40.0}, 140.0);
+  EXPECT_EQ(d.wp->leg_index(), 2u);
+  d.run(60);
+  ASSERT_FALSE(d.courses.empty());
+  EXPECT_NEAR(d.courses.front(), 0.0, 1.0);
+  EXPECT_EQ(d.legs.back(), 3u);
+  for (std::size_t i = 0; i + 1 < d.ys.size() && d.ys[i] < 95.0; ++i) {
+    EXPECT_NEAR(d.xs[i], 100.0, 0.5);
+  }
+}
+
 }  // namespace
 }  // namespace convoy::behaviours

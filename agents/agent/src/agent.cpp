@@ -174,10 +174,11 @@ void Agent::drop_from_chain(const std::string& name) {
   const int rank = auction_.rank_of(params_.name);
   const std::string target = auction_.target_of(params_.name);
   if (rank == 0 && convoy_pd_->target() == name) {
-    // The leader is gone and this vehicle heads the chain now: it drives the route.
+    // The leader is gone and this vehicle heads the chain now: it drives the rest of the
+    // route, from the leg it is on (back to the first point would turn the convoy round).
     const auto& task = won_task_;
     role_ = Role::kLeader;
-    waypoint_->assign(task.points, task.laps, task.speed_mps);
+    waypoint_->resume(task.points, task.laps, task.speed_mps, last_position_, travelled_m_);
     convoy_pd_->make_leader(task.task_id);
     return;
   }
@@ -199,6 +200,7 @@ void Agent::check_silent_peers(double now_s) {
 
 void Agent::apply(const auction::Assignment& won) {
   won_task_ = won.task;
+  travelled_m_ = 0.0;
   if (won.leader) {
     role_ = Role::kLeader;
     waypoint_->assign(won.task.points, won.task.laps, won.task.speed_mps);
@@ -317,6 +319,11 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
     home_ = Point2{nav.x_m, nav.y_m};
     if (role_ == Role::kReturning) return_home_->assign({*home_}, 1, params_.return_home.speed_mps);
   }
+  if (have_position_) {
+    travelled_m_ += std::hypot(nav.x_m - last_position_.x_m, nav.y_m - last_position_.y_m);
+  }
+  last_position_ = Point2{nav.x_m, nav.y_m};
+  have_position_ = true;
   for (const fleet::FleetMessage& m : fleet_.take_inbox()) handle(m);
   for (const std::string& name : fleet_.take_lost_peers()) lose_peer(name);
   check_silent_peers(now_s);

@@ -25,6 +25,48 @@ void BhvWaypoint::assign(const std::vector<Point2>& points, int laps, double spe
   if (state() == helm::BehaviourState::kComplete) set_state(helm::BehaviourState::kIdle);
 }
 
+std::size_t resume_leg(const std::vector<Point2>& route, Point2 at, double progress_m) {
+  constexpr double kProgressWeight = 0.1;
+  if (route.empty()) return 0;
+  std::size_t best = 0;
+  double best_score = std::hypot(route[0].x_m - at.x_m, route[0].y_m - at.y_m) +
+                      kProgressWeight * std::abs(progress_m);
+  double start_m = 0.0;  // route distance at the leg's first point
+  for (std::size_t i = 1; i < route.size(); ++i) {
+    const Point2& a = route[i - 1];
+    const Point2& b = route[i];
+    const double lx = b.x_m - a.x_m;
+    const double ly = b.y_m - a.y_m;
+    const double length_m = std::hypot(lx, ly);
+    double along_m = 0.0;
+    if (length_m > 1e-9) {
+      along_m = std::clamp(((at.x_m - a.x_m) * lx + (at.y_m - a.y_m) * ly) / length_m, 0.0,
+                           length_m);
+    }
+    const double fx = length_m > 1e-9 ? a.x_m + along_m * lx / length_m : a.x_m;
+    const double fy = length_m > 1e-9 ? a.y_m + along_m * ly / length_m : a.y_m;
+    const double score = std::hypot(at.x_m - fx, at.y_m - fy) +
+                         kProgressWeight * std::abs(progress_m - (start_m + along_m));
+    if (score < best_score) {
+      best_score = score;
+      best = i;
+    }
+    start_m += length_m;
+  }
+  return best;
+}
+
+void BhvWaypoint::resume(const std::vector<Point2>& points, int laps, double speed_mps, Point2 at,
+                         double progress_m) {
+  assign(points, laps, speed_mps);
+  leg_ = resume_leg(route_, at, progress_m);
+  if (leg_ > 0) {
+    leg_start_ = route_[leg_ - 1];  // on the leg's track line, not a new lead-in
+    have_leg_start_ = true;
+    keep_leg_start_ = true;
+  }
+}
+
 void BhvWaypoint::build_route() {
   route_.clear();
   for (int lap = 0; lap < params_.laps; ++lap) {
@@ -34,7 +76,8 @@ void BhvWaypoint::build_route() {
 }
 
 void BhvWaypoint::on_run_start() {
-  have_leg_start_ = false;
+  have_leg_start_ = keep_leg_start_;  // a resumed route keeps its leg's track line
+  keep_leg_start_ = false;
   last_range_m_ = -1.0;
 }
 

@@ -119,6 +119,11 @@ class Agent {
   behaviours::BhvCollisionAvoidance* avoid_ = nullptr;
   Role role_ = Role::kIdle;
   fleet::Task won_task_;  ///< the task this vehicle won (carries the route)
+  /// Distance driven since it won that task: how far along the route a follower that takes
+  /// the lead is (which lap), with last_position_.
+  double travelled_m_ = 0.0;
+  Point2 last_position_;
+  bool have_position_ = false;
   bool halted_ = false;
   std::optional<Point2> home_;
   bool at_home_ = false;
