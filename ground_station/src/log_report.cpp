@@ -55,7 +55,8 @@ std::vector<metrics::OrderChange> order_changes(const std::vector<fleet::ConvoyS
                                                 double min_lasting_s, double stale_s) {
   std::vector<metrics::OrderChange> out;
   std::map<std::string, fleet::ConvoyStatus> latest;
-  std::vector<std::string> current;  // the order in force (empty: the chain not formed yet)
+  std::vector<std::string> current;  // the order in force
+  bool formed = false;               // the chain formed once: from then on, every change counts
   std::vector<std::string> candidate;
   double candidate_since_s = 0.0;
   const auto index_of = [&chain](const std::string& name) {
@@ -67,8 +68,11 @@ std::vector<metrics::OrderChange> order_changes(const std::vector<fleet::ConvoyS
     now.erase(std::remove_if(now.begin(), now.end(),
                              [&](const std::string& n) { return index_of(n) >= chain.size(); }),
               now.end());
-    if (current.empty()) {
-      if (now == chain) current = now;
+    if (!formed) {
+      if (now == chain) {
+        current = now;
+        formed = true;
+      }
       continue;
     }
     if (now != candidate) {

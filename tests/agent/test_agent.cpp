@@ -91,14 +91,21 @@ TEST(Agent, WinsTheWaypointTaskAndLeadsThenHaltStopsIt) {
 class SignallingPort : public fleet::FleetPort {
  public:
   explicit SignallingPort(fleet::FleetPort& inner) : inner_(inner) {}
-  void publish(const fleet::FleetMessage& m) override { inner_.publish(m); }
-  std::vector<fleet::FleetMessage> take_inbox() override { return inner_.take_inbox(); }
+  void publish(const fleet::FleetMessage& m) override {
+    if (!cut) inner_.publish(m);
+  }
+  std::vector<fleet::FleetMessage> take_inbox() override {
+    std::vector<fleet::FleetMessage> in = inner_.take_inbox();
+    if (cut) in.clear();
+    return in;
+  }
   std::vector<std::string> take_lost_peers() override {
     std::vector<std::string> out;
     out.swap(lost);
     return out;
   }
   std::vector<std::string> lost;
+  bool cut = false;  ///< cut off the radio: hears nothing, is heard by nobody
 
  private:
   fleet::FleetPort& inner_;
@@ -210,6 +217,45 @@ TEST(Agent, ANewLeaderDrivesOnFromTheLegItIsOnNotBackToTheFirstPoint) {
   trio.run(10.0, {false, true, true});
   ASSERT_EQ(b.snapshot().role, Role::kLeader);
   EXPECT_NEAR(b.snapshot().decision.course_deg, 90.0, 15.0);
+}
+
+TEST(Agent, AfterALeaderIsCutOffTheTwoConvoysMergeBehindIt) {
+  Trio trio;
+  Agent& a = *trio.agents[0];
+  Agent& b = *trio.agents[1];
+  Agent& c = *trio.agents[2];
+  trio.ports[0]->cut = true;  // a hears nobody and nobody hears it, for 12 s
+  trio.run(12.0, {true, true, true});
+  ASSERT_EQ(b.snapshot().role, Role::kLeader);  // b leads [b, c], a leads [a]
+  ASSERT_EQ(a.snapshot().role, Role::kLeader);
+  trio.ports[0]->cut = false;
+  trio.run(10.0, {true, true, true});
+  // b's convoy is behind a (all face north, a ahead): it joins a's tail as a block.
+  const std::vector<std::string> chain = {"a", "b", "c"};
+  for (const auto& agent : trio.agents) EXPECT_EQ(agent->auction().chain(), chain) << agent->name();
+  EXPECT_EQ(a.snapshot().role, Role::kLeader);
+  EXPECT_EQ(b.snapshot().role, Role::kFollower);
+  EXPECT_EQ(b.snapshot().target, "a");
+  EXPECT_EQ(c.snapshot().target, "b");
+  EXPECT_EQ(c.snapshot().rank, 2);
+  EXPECT_EQ(a.snapshot().follower, "b");
+}
+
+TEST(Agent, AMiddleVehicleCutOffRejoinsAtTheTailWithinSecondsOfTheHeal) {
+  Trio trio;
+  Agent& b = *trio.agents[1];
+  Agent& c = *trio.agents[2];
+  trio.ports[1]->cut = true;
+  trio.run(12.0, {true, true, true});
+  ASSERT_EQ(c.snapshot().target, "a");
+  trio.ports[1]->cut = false;
+  // The tail, c, hears b free and re-opens the convoy 3 s after its last task (not 30 s).
+  trio.run(8.0, {true, true, true});
+  EXPECT_EQ(b.snapshot().role, Role::kFollower);
+  EXPECT_EQ(b.snapshot().target, "c");
+  for (const auto& agent : trio.agents) {
+    EXPECT_EQ(agent->auction().chain(), (std::vector<std::string>{"a", "c", "b"})) << agent->name();
+  }
 }
 
 TEST(Agent, StatusCountsThePeersItHears) {

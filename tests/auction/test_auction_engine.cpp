@@ -262,6 +262,144 @@ TEST(AuctionEngine, TheKeeperIgnoresTheVoidedClaim) {
   EXPECT_FALSE(b.tick(0.1, Pose{}).withdrawn);
 }
 
+// `name` wins a waypoint task alone and posts its "follow me" task (id 2); returns the time.
+double lead_alone(AuctionEngine& e) {
+  fleet::Task route;
+  route.task_id = 1;
+  route.issuer = "gs";
+  route.points = {{0.0, 0.0}, {100.0, 0.0}};
+  e.on_task(route);
+  e.tick(0.0, Pose{});
+  const auto won = e.tick(2.1, Pose{});
+  EXPECT_TRUE(won.won.has_value() && won.won->leader);
+  return 2.1;
+}
+
+std::optional<fleet::Task> posted(const AuctionEngine::Step& step) {
+  for (const auto& m : step.to_send) {
+    if (const auto* t = std::get_if<fleet::Task>(&m)) return *t;
+  }
+  return std::nullopt;
+}
+
+TEST(AuctionEngine, AVehicleThatCouldJoinMakesTheTailReopenSoon) {
+  AuctionParams p;  // reopen every 30 s, 3 s when a candidate was heard
+  AuctionEngine t("t", p);
+  const double won_s = lead_alone(t);
+  t.tick(won_s + 2.1, Pose{});  // its task closes without bids
+  EXPECT_FALSE(posted(t.tick(won_s + 6.0, Pose{})).has_value());
+  t.note_candidate("late");  // e.g. a vehicle cut off and heard again, free
+  const auto step = t.tick(won_s + 6.1, Pose{});
+  ASSERT_TRUE(posted(step).has_value());
+  EXPECT_EQ(posted(step)->chain, (std::vector<std::string>{"t"}));
+  t.note_candidate("t");  // itself, or one in the chain, is no candidate
+  t.tick(won_s + 8.2, Pose{});  // that task closes
+  EXPECT_FALSE(posted(t.tick(won_s + 12.0, Pose{})).has_value());
+}
+
+TEST(AuctionEngine, AConvoyBehindAnotherJoinsItsTailAsABlock) {
+  // x leads [x, y]; after a partition it finds the convoy [a, b] ahead of it.
+  AuctionEngine x("x", AuctionParams{});
+  const double won_s = lead_alone(x);
+  fleet::Task from_y;
+  from_y.task_id = 3;
+  from_y.kind = fleet::TaskKind::kConvoy;
+  from_y.issuer = "y";
+  from_y.target = "y";
+  from_y.chain = {"x", "y"};
+  from_y.posted_s = won_s;
+  x.on_bid(fleet::Bid{2, "y", 3.0, won_s});
+  x.on_task(from_y);
+  x.tick(won_s + 2.1, Pose{});  // y's task closes (nobody else to join)
+  ASSERT_EQ(x.chain(), (std::vector<std::string>{"x", "y"}));
+  fleet::Task tail;  // b re-opens [a, b]; its ids are counted apart from ours
+  tail.task_id = 3;
+  tail.kind = fleet::TaskKind::kConvoy;
+  tail.issuer = "b";
+  tail.target = "b";
+  tail.chain = {"a", "b"};
+  tail.posted_s = 40.0;
+  x.on_task(tail);
+  // Not told it is behind, a leader never bids.
+  for (const auto& m : x.tick(40.0, Pose{}).to_send) EXPECT_FALSE(std::holds_alternative<fleet::Bid>(m));
+  x.merge_behind("a");
+  bool bid = false;
+  for (const auto& m : x.tick(40.6, Pose{}).to_send) bid |= std::holds_alternative<fleet::Bid>(m);
+  EXPECT_TRUE(bid);
+  const auto step = x.tick(42.1, Pose{});
+  ASSERT_TRUE(step.won.has_value());
+  EXPECT_FALSE(step.won->leader);
+  EXPECT_EQ(step.won->target, "b");
+  EXPECT_EQ(step.won->rank, 2);
+  const std::vector<std::string> merged = {"a", "b", "x", "y"};
+  EXPECT_EQ(x.chain(), merged);
+  ASSERT_TRUE(posted(step).has_value());
+  EXPECT_EQ(posted(step)->chain, merged);  // y learns its new place from it
+  EXPECT_GT(posted(step)->task_id, 3u);
+  AuctionEngine y("y", AuctionParams{});
+  y.on_task(from_y);
+  y.on_task(*posted(step));
+  EXPECT_EQ(y.chain(), merged);
+  EXPECT_EQ(y.target_of("y"), "x");
+  EXPECT_EQ(y.rank_of("y"), 3);
+}
+
+TEST(AuctionEngine, AFollowerIsNoBlockToMerge) {
+  // Only a leader bids for its convoy: y, told so, stays where it is.
+  AuctionEngine y("y", AuctionParams{});
+  fleet::Task from_x;
+  from_x.task_id = 2;
+  from_x.kind = fleet::TaskKind::kConvoy;
+  from_x.issuer = "x";
+  from_x.target = "x";
+  from_x.chain = {"x"};
+  y.on_task(from_x);
+  y.tick(0.0, Pose{});
+  ASSERT_TRUE(y.tick(2.1, Pose{}).won.has_value());
+  fleet::Task tail = from_x;
+  tail.task_id = 7;
+  tail.issuer = "b";
+  tail.target = "b";
+  tail.chain = {"a", "b"};
+  tail.posted_s = 10.0;
+  y.on_task(tail);
+  y.merge_behind("a");
+  for (const auto& m : y.tick(10.0, Pose{}).to_send) EXPECT_FALSE(std::holds_alternative<fleet::Bid>(m));
+  EXPECT_FALSE(y.tick(12.1, Pose{}).won.has_value());
+}
+
+TEST(AuctionEngine, TwoTasksUnderOneIdKeepTheFirstIssuerAndTheOtherPostsAgain) {
+  // After a partition, the tails of two convoys post task 13 at once.
+  AuctionEngine z("z", AuctionParams{});  // z's tail task loses the id to a's
+  const double won_s = lead_alone(z);
+  z.tick(won_s + 2.1, Pose{});
+  z.note_candidate("a");
+  const auto own = posted(z.tick(won_s + 5.2, Pose{}));
+  ASSERT_TRUE(own.has_value());
+  fleet::Task theirs = *own;
+  theirs.issuer = "a";
+  theirs.target = "a";
+  theirs.chain = {"q", "a"};  // the tail of another convoy
+  z.on_task(theirs);
+  const auto again = posted(z.tick(won_s + 5.3, Pose{}));
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(again->issuer, "z");
+  EXPECT_GT(again->task_id, own->task_id);
+  // A third vehicle that heard z's first keeps a's under that id, and then z's new one.
+  AuctionEngine m("m", AuctionParams{});
+  m.on_task(*own);
+  m.on_task(theirs);
+  m.on_task(*own);  // z's late copy: a's stays
+  m.on_task(*again);
+  const Pose far{0.0, -50.0, 0.0};
+  m.tick(won_s + 5.4, far);
+  m.on_bid(fleet::Bid{own->task_id, "x", 1.0, won_s + 5.4});
+  const auto step = m.tick(won_s + 5.4 + 2.1, far);
+  // m bid on both, and x's lower bid took a's place; m wins z's.
+  ASSERT_TRUE(step.won.has_value());
+  EXPECT_EQ(step.won->target, "z");
+}
+
 TEST(AuctionParams, BadValuesThrow) {
   AuctionParams p;
   p.bid_window_s = 0.0;

@@ -85,6 +85,23 @@ TEST(ConvoyPdLeader, ANewFollowerGetsTheRecentTrailAgain) {
   }
 }
 
+TEST(ConvoyPdLeader, AFollowerTakingTheLeadNumbersOnFromThePointsItHad) {
+  // Its followers' queues hold the old leader's numbers: points numbered below would be
+  // dropped as old.
+  BhvConvoyPd bhv("convoy", "me", ConvoyPdParams{});
+  bhv.make_follower("lead", 1);
+  bhv.receive_point(point(240, 0.0, 10.0));
+  bhv.receive_point(point(241, 0.0, 11.0));
+  bhv.make_leader(2);
+  bhv.set_follower("f1");
+  Scene s;
+  s.at(bhv, 0.0, 0.0, 0.0, 0.0, 1.0);
+  const auto out = bhv.take_outgoing();
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out.back().seq, 242u);
+  EXPECT_EQ(out.back().convoy_id, 2u);
+}
+
 TEST(ConvoyPdFollower, KeepsOnlyPointsFromItsTargetForItself) {
   BhvConvoyPd bhv("convoy", "me", ConvoyPdParams{});
   bhv.make_follower("lead", 1);

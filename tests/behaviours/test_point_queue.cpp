@@ -62,6 +62,20 @@ TEST(PointQueue, PushIgnoresNonIncreasingSeq) {
   EXPECT_DOUBLE_EQ(q.points()[2].y_m, 5.0);
 }
 
+TEST(PointQueue, AnotherConvoyIdStartsItsOwnOrder) {
+  // A new leader (or the convoy this one merged into) numbers its points its own way: they
+  // are queued even when numbered below the old leader's, and then ordered among themselves.
+  PointQueue q(geometry());
+  EXPECT_TRUE(q.push(pt(300, 0.0, 1.0)));
+  TrajectoryPoint renumbered = pt(12, 0.0, 2.0);
+  renumbered.convoy_id = 4;
+  EXPECT_TRUE(q.push(renumbered));
+  renumbered.seq = 11;
+  EXPECT_FALSE(q.push(renumbered));
+  EXPECT_EQ(q.newest_seq(), 12u);
+  EXPECT_EQ(q.size(), 2u);
+}
+
 TEST(PointQueue, CapturePopsInOrderAndReturnsThem) {
   PointQueue q(geometry());
   q.push(pt(1, 0.0, 1.0));

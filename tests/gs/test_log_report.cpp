@@ -342,5 +342,21 @@ TEST(LogReportOrderChanges, ABriefOrderAStaleStatusAndTheFormingAreNoChange) {
   EXPECT_EQ(changes[0].order, (std::vector<std::size_t>{0}));
 }
 
+TEST(LogReportOrderChanges, AConvoyHeardAgainInFullAfterNoLeaderWasHeardIsAChangeBack) {
+  // The ground station hears no leader for a while (it was cut off with part of the fleet),
+  // then the whole convoy again in its first order: both are changes.
+  std::vector<fleet::ConvoyStatus> s;
+  for (int t = 0; t <= 30; ++t) {
+    const bool silent = t > 10 && t <= 20;
+    if (!silent) s.push_back(status_of("a", fleet::Role::kLeader, "", 0, t));
+    s.push_back(status_of("b", fleet::Role::kFollower, "a", 1, t));
+  }
+  const auto changes = order_changes(s, {"a", "b"});
+  ASSERT_EQ(changes.size(), 2u);
+  EXPECT_TRUE(changes[0].order.empty());
+  EXPECT_DOUBLE_EQ(changes[1].t_s, 21.0);
+  EXPECT_EQ(changes[1].order, (std::vector<std::size_t>{0, 1}));
+}
+
 }  // namespace
 }  // namespace convoy::gs

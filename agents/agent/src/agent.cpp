@@ -21,6 +21,18 @@ constexpr double kDockingDetourS = 30.0;
 // Speed at which a returning vehicle turns away from a hull close ahead.
 constexpr double kCloseTurnSpeedMps = 0.2;
 
+// Of two convoys' leaders, whether `a` leads the one behind: b is ahead of a (less than
+// 90 deg off a's heading) and a not ahead of b. Abreast or head-on, the later name. Both
+// leaders, and both convoys' tails, come to the same answer.
+bool convoy_behind(const helm::Contact& a, const helm::Contact& b) {
+  const auto ahead = [](const helm::Contact& from, const helm::Contact& to) {
+    return std::abs(wrap_deg_180(bearing_deg(to.x_m - from.x_m, to.y_m - from.y_m) -
+                                 from.heading_deg)) < 90.0;
+  };
+  const bool b_ahead = ahead(a, b);
+  return b_ahead != ahead(b, a) ? b_ahead : a.name > b.name;
+}
+
 }  // namespace
 
 Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
@@ -82,6 +94,28 @@ void Agent::handle(const fleet::FleetMessage& message) {
     c = helm::Contact{n->vehicle, n->x_m, n->y_m, n->heading_deg, n->speed_mps, n->stamp_s};
     // It left the convoy (a return command we may have missed): not a place to follow.
     if (n->role == Role::kReturning) drop_from_chain(n->vehicle);
+    // Only what it says now counts below: a late copy from a partition is history.
+    if (now_s_ - n->stamp_s > 2.0 * params_.contact_silent_s) return;
+    // Free: it could join ours, at the tail.
+    if (n->role == Role::kIdle) auction_.note_candidate(n->vehicle);
+    // Leading a convoy of its own (a partition healed): the convoy behind joins the other's
+    // tail as a block. Its leader bids for that; the other's tail re-opens for it.
+    if (n->role == Role::kLeader && auction_.rank_of(n->vehicle) < 0) {
+      const helm::Contact other{n->vehicle, n->x_m, n->y_m, n->heading_deg, n->speed_mps,
+                                n->stamp_s};
+      std::optional<helm::Contact> ours;  // our convoy's leader
+      if (role_ == Role::kLeader && have_position_) {
+        ours = helm::Contact{params_.name,      last_position_.x_m, last_position_.y_m,
+                             last_heading_deg_, 0.0,                0.0};
+      } else if (!auction_.chain().empty()) {
+        const auto it = contacts_.find(auction_.chain().front());
+        if (it != contacts_.end()) ours = it->second;
+      }
+      if (ours && convoy_behind(other, *ours)) auction_.note_candidate(n->vehicle);
+      if (ours && role_ == Role::kLeader && convoy_behind(*ours, other)) {
+        auction_.merge_behind(n->vehicle);
+      }
+    }
   } else if (const auto* t = std::get_if<fleet::Task>(&message)) {
     auction_.on_task(*t);
   } else if (const auto* b = std::get_if<fleet::Bid>(&message)) {
@@ -323,6 +357,8 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
     travelled_m_ += std::hypot(nav.x_m - last_position_.x_m, nav.y_m - last_position_.y_m);
   }
   last_position_ = Point2{nav.x_m, nav.y_m};
+  last_heading_deg_ = nav.heading_deg;
+  now_s_ = now_s;
   have_position_ = true;
   for (const fleet::FleetMessage& m : fleet_.take_inbox()) handle(m);
   for (const std::string& name : fleet_.take_lost_peers()) lose_peer(name);
@@ -333,6 +369,15 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   for (const fleet::FleetMessage& m : step.to_send) fleet_.publish(m);
   if (step.withdrawn) role_ = Role::kIdle;  // another vehicle's claim to our place won
   if (step.won) apply(*step.won);
+  if (role_ == Role::kFollower) {
+    // The chain grew ahead of this vehicle (its convoy merged behind another): the same
+    // target, a new rank.
+    const int rank = auction_.rank_of(params_.name);
+    if (rank > 0 && rank != convoy_pd_->rank() &&
+        auction_.target_of(params_.name) == convoy_pd_->target()) {
+      convoy_pd_->make_follower(convoy_pd_->target(), rank);
+    }
+  }
   if (const auto follower = auction_.follower()) convoy_pd_->set_follower(*follower);
   // Collision avoidance leaves the convoy law to space this vehicle from its target, and from
   // its follower while that one is astern and not already close (the vehicle behind keeps the

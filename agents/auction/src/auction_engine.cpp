@@ -36,6 +36,12 @@ void AuctionEngine::learn_chain(const std::vector<std::string>& chain_in, std::u
     if (back != restored_after_task_.end() && task_id <= back->second) continue;  // its old place
     chain.push_back(n);
   }
+  // A vehicle in a convoy keeps its own convoy's chain: a longer one without it is another
+  // convoy's (a partition), which it may join only by merging.
+  const auto has_self = [&](const std::vector<std::string>& c) {
+    return std::find(c.begin(), c.end(), self_) != c.end();
+  };
+  if (assigned_ && has_self(chain_) && !has_self(chain)) return;
   if (chain.size() > chain_.size()) chain_ = chain;
 }
 
@@ -61,6 +67,27 @@ void AuctionEngine::leave() {
   chain_.erase(std::remove(chain_.begin(), chain_.end(), self_), chain_.end());
 }
 
+void AuctionEngine::note_candidate(const std::string& name) {
+  if (name == self_ || rank_of(name) >= 0) return;
+  if (std::find(candidates_.begin(), candidates_.end(), name) == candidates_.end()) {
+    candidates_.push_back(name);
+  }
+}
+
+void AuctionEngine::merge_behind(const std::string& leader) { merge_leader_ = leader; }
+
+bool AuctionEngine::merging_into(const fleet::Task& task) const {
+  if (merge_leader_.empty() || left_ || !assigned_ || task.kind != fleet::TaskKind::kConvoy ||
+      task.chain.empty() || task.chain.front() != merge_leader_ || chain_.empty() ||
+      chain_.front() != self_) {
+    return false;
+  }
+  // Another convoy: none of ours is in it.
+  return std::none_of(task.chain.begin(), task.chain.end(), [&](const std::string& n) {
+    return std::find(chain_.begin(), chain_.end(), n) != chain_.end();
+  });
+}
+
 std::string AuctionEngine::target_of(const std::string& name) const {
   const auto it = std::find(chain_.begin(), chain_.end(), name);
   if (it == chain_.end() || it == chain_.begin()) return {};
@@ -81,8 +108,10 @@ void AuctionEngine::recompute_chain() {
 
 void AuctionEngine::resolve_conflict(const fleet::Task& incoming) {
   for (auto& [id, a] : auctions_) {
+    // Only a claim of the convoy as this vehicle knows it now: one whose claimant or
+    // vehicles ahead were lost since is history (a vehicle cut off and heard again).
     if (a.voided || a.task.kind != fleet::TaskKind::kConvoy ||
-        !same_place(a.task.chain, incoming.chain)) {
+        !same_place(a.task.chain, incoming.chain) || !starts_with(chain_, a.task.chain)) {
       continue;
     }
     const bool incoming_keeps = incoming.chain.back() < a.task.chain.back();
@@ -123,7 +152,19 @@ void AuctionEngine::on_task(const fleet::Task& task) {
   learn_chain(task.chain, task.task_id);
   max_task_id_ = std::max(max_task_id_, task.task_id);
   if (!route_ && !task.points.empty()) route_ = task;
-  if (auctions_.count(task.task_id) != 0) return;  // a re-post
+  const auto known = auctions_.find(task.task_id);
+  if (known != auctions_.end()) {
+    const Auction& k = known->second;
+    if (k.task.issuer == task.issuer || k.task.chain == task.chain) return;  // a re-post
+    // Another issuer's task under a known id: each side of a healed partition counted ids on
+    // its own. A closed one is history and this one is new. Two open at once: everyone keeps
+    // the first issuer by name, and the other issuer posts its task again under a new id.
+    if (!k.closed) {
+      if (task.issuer > k.task.issuer) return;
+      if (k.task.issuer == self_) repost_due_ = true;
+    }
+    auctions_.erase(known);
+  }
   Auction a;
   a.task = task;
   const bool excluded = std::find(task.chain.begin(), task.chain.end(), self_) != task.chain.end();
@@ -154,7 +195,7 @@ AuctionEngine::Step AuctionEngine::tick(double now_s, const Pose& pose) {
       if (now_s - a.last_send_s < params_.rebid_period_s) continue;
       a.last_send_s = now_s;
       if (a.task.issuer == self_) step.to_send.emplace_back(a.task);
-      if (!a.bidding || assigned_) continue;
+      if ((!a.bidding || assigned_) && !merging_into(a.task)) continue;
       if (!a.my_cost) {
         double tx = a.task.target_x_m;
         double ty = a.task.target_y_m;
@@ -180,16 +221,29 @@ AuctionEngine::Step AuctionEngine::tick(double now_s, const Pose& pose) {
     for (auto it = a.bids.begin(); it != a.bids.end(); ++it) {
       if (it->second < best->second) best = it;
     }
-    if (best->first != self_ || assigned_) continue;
+    const bool merge = merging_into(a.task);
+    if (best->first != self_ || (assigned_ && !merge)) continue;
     assigned_ = true;
+    // The vehicles ahead are the live convoy that posted this task, whatever this vehicle
+    // thought of them while it could not hear them.
+    for (const std::string& n : a.task.chain) {
+      removed_.erase(std::remove(removed_.begin(), removed_.end(), n), removed_.end());
+      restored_after_task_.erase(n);
+    }
     Assignment won;
     won.leader = a.task.kind == fleet::TaskKind::kWaypoint;
     won.task = a.task;
     won.chain = won.leader ? std::vector<std::string>{} : a.task.chain;
     won.target = won.leader ? std::string() : a.task.target;
     won.rank = static_cast<int>(won.chain.size());
-    won.chain.push_back(self_);
-    learn_chain(won.chain, a.task.task_id);
+    // A block merging keeps its followers behind it: the new chain holds all of them.
+    const std::vector<std::string> block = merge ? chain_ : std::vector<std::string>{self_};
+    won.chain.insert(won.chain.end(), block.begin(), block.end());
+    if (merge) {
+      merge_leader_.clear();
+      chain_.clear();  // the longer merged chain replaces ours
+    }
+    learn_chain(won.chain, std::max(a.task.task_id, max_task_id_) + 1);
 
     fleet::Task next;
     next.task_id = std::max(id, max_task_id_) + 1;
@@ -213,12 +267,25 @@ AuctionEngine::Step AuctionEngine::tick(double now_s, const Pose& pose) {
 }
 
 void AuctionEngine::reopen(double now_s, const Pose& pose, Step& step) {
-  if (params_.reopen_period_s <= 0.0 || !assigned_ || chain_.empty() || chain_.back() != self_ ||
-      last_issued_close_s_ < 0.0 || now_s - last_issued_close_s_ < params_.reopen_period_s) {
-    return;
-  }
-  for (const auto& [id, a] : auctions_) {
-    if (!a.closed) return;  // an auction is still running
+  // Candidates already in the chain (they joined) need nothing.
+  candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
+                                   [&](const std::string& n) { return rank_of(n) >= 0; }),
+                    candidates_.end());
+  const double period_s = candidates_.empty() || params_.rejoin_delay_s <= 0.0
+                              ? params_.reopen_period_s
+                              : std::min(params_.rejoin_delay_s, params_.reopen_period_s);
+  const bool tail = assigned_ && !left_ && !chain_.empty() && chain_.back() == self_;
+  if (repost_due_) {
+    repost_due_ = false;  // our task lost its id to another issuer's: post it again now
+    if (!tail) return;
+  } else {
+    if (params_.reopen_period_s <= 0.0 || !tail || last_issued_close_s_ < 0.0 ||
+        now_s - last_issued_close_s_ < period_s) {
+      return;
+    }
+    for (const auto& [id, a] : auctions_) {
+      if (!a.closed) return;  // an auction is still running
+    }
   }
   fleet::Task next;
   next.task_id = max_task_id_ + 1;
@@ -235,6 +302,7 @@ void AuctionEngine::reopen(double now_s, const Pose& pose, Step& step) {
   next.target_y_m = pose.y_m;
   next.chain = chain_;
   last_issued_close_s_ = -1.0;
+  candidates_.clear();  // heard again if still free
   on_task(next);
   auctions_[next.task_id].last_send_s = now_s;
   step.to_send.emplace_back(next);

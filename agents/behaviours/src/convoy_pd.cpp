@@ -107,6 +107,9 @@ void BhvConvoyPd::make_leader(std::uint32_t convoy_id) {
   convoy_id_ = convoy_id;
   target_.clear();
   rank_ = 0;
+  // A follower taking the lead numbers on from the points it had: its followers' queues
+  // hold those, and would drop points numbered below them.
+  if (const auto newest = queue_.newest_seq()) next_seq_ = std::max(next_seq_, *newest + 1);
   queue_.clear();
 }
 

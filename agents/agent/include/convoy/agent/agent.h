@@ -123,6 +123,8 @@ class Agent {
   /// the lead is (which lap), with last_position_.
   double travelled_m_ = 0.0;
   Point2 last_position_;
+  double last_heading_deg_ = 0.0;
+  double now_s_ = 0.0;  ///< the current tick's time, for the samples it handles
   bool have_position_ = false;
   bool halted_ = false;
   std::optional<Point2> home_;

@@ -18,6 +18,17 @@
 // participant gone, or silent) is taken out of the chain for good: the one behind it then
 // follows the one ahead (target_of), and a chain that loses its leader is led by the next.
 //
+// A partition leaves two convoys (each took the others for lost; the cut-off part's first
+// vehicle leads it). When they hear each other again they merge: the leader of the convoy
+// behind (which the agent tells, merge_behind) bids as a block on the other convoy's tail
+// task; winning, it follows that tail and its own followers keep their places behind it, as
+// its "follow me" task now carries both chains. The tail of a convoy re-opens it soon
+// (rejoin_delay_s) when it hears a vehicle that could join (note_candidate).
+//
+// Two issuers can post the same task id at once after a partition (each side counted ids
+// on its own): everyone keeps the first issuer's by name, and the other posts again under a
+// new id.
+//
 // A lossy radio can still leave two vehicles each sure it won the same place (each missed the
 // other's lower bid). Both then post a task for the next place with the same chain ahead of
 // them; everyone who hears both keeps the claim of the alphabetically first issuer and voids
@@ -79,6 +90,12 @@ class AuctionEngine {
   /// auction. Chains of the tasks known so far still leave it out (its old place is gone);
   /// those of newer tasks may hold it.
   void restore_vehicle(const std::string& name);
+  /// `name` could join this convoy now: it is free, or leads another convoy. The tail re-opens
+  /// the convoy rejoin_delay_s after its last task closed instead of reopen_period_s.
+  void note_candidate(const std::string& name);
+  /// This vehicle leads a convoy that is behind the one `leader` leads (empty: none): it bids
+  /// on that convoy's tasks as a block (see the top). Ignored unless it leads.
+  void merge_behind(const std::string& leader);
   /// This vehicle leaves the convoy for good (a return command): out of its own chain, and it
   /// bids on, wins and posts nothing from now on.
   void leave();
@@ -103,6 +120,8 @@ class AuctionEngine {
   void resolve_conflict(const fleet::Task& incoming);
   void recompute_chain();
   void reopen(double now_s, const Pose& pose, Step& step);
+  /// Whether this vehicle bids on `task` as the leader of a block (merge_behind).
+  bool merging_into(const fleet::Task& task) const;
 
   std::string self_;
   AuctionParams params_;
@@ -116,8 +135,11 @@ class AuctionEngine {
   double last_issued_close_s_ = -1.0;  ///< when the last task this vehicle posted closed
   std::optional<fleet::Task> route_;   ///< the route, from the tasks heard
   bool withdrawn_ = false;             ///< reported by the next tick
+  bool repost_due_ = false;            ///< our open task's id clashed with another issuer's
   bool left_ = false;
   std::vector<std::vector<std::string>> void_chains_;  ///< voided claims: chain up to claimant
+  std::vector<std::string> candidates_;  ///< heard since the last re-open, could join
+  std::string merge_leader_;             ///< merge_behind()
 };
 
 }  // namespace convoy::auction

@@ -43,9 +43,12 @@ class PointQueue {
  public:
   explicit PointQueue(const QueueGeometry& geometry) : geometry_(geometry) {}
 
-  /// Appends a point; points not newer (by seq) than the newest seen are ignored. Returns
-  /// whether it was queued.
+  /// Appends a point; points not newer (by seq) than the newest seen of the same convoy id
+  /// are ignored. A point of another convoy id (a new leader's, or a convoy this one merged
+  /// into) starts its seeding order afresh. Returns whether it was queued.
   bool push(const fleet::TrajectoryPoint& point);
+  /// The seq of the newest point queued so far, if any (kept across clear()).
+  std::optional<std::uint64_t> newest_seq() const { return newest_seq_; }
 
   /// Pops captured/slipped points for the vehicle at (x, y) on heading_deg.
   std::vector<fleet::TrajectoryPoint> update(double x_m, double y_m, double heading_deg);
@@ -79,6 +82,7 @@ class PointQueue {
   std::deque<fleet::TrajectoryPoint> points_;
   double trail_length_m_ = 0.0;  ///< sum of |p_i -> p_i+1| over the queue, kept incrementally
   std::optional<std::uint64_t> newest_seq_;
+  std::uint32_t newest_convoy_id_ = 0;
 };
 
 }  // namespace convoy::behaviours
