@@ -248,6 +248,10 @@ TEST(Agent, AMiddleVehicleCutOffRejoinsAtTheTailWithinSecondsOfTheHeal) {
   trio.ports[1]->cut = true;
   trio.run(12.0, {true, true, true});
   ASSERT_EQ(c.snapshot().target, "a");
+  // b, hearing nobody, does not lead a convoy of its own: it stops, free, where the others
+  // expect a lost vehicle.
+  EXPECT_EQ(b.snapshot().role, Role::kIdle);
+  EXPECT_EQ(b.snapshot().frontseat.thrusters.left_pct, 0.0);
   trio.ports[1]->cut = false;
   // The tail, c, hears b free and re-opens the convoy 3 s after its last task (not 30 s).
   trio.run(8.0, {true, true, true});

@@ -208,6 +208,16 @@ void Agent::drop_from_chain(const std::string& name) {
   const int rank = auction_.rank_of(params_.name);
   const std::string target = auction_.target_of(params_.name);
   if (rank == 0 && convoy_pd_->target() == name) {
+    if (std::none_of(contacts_.begin(), contacts_.end(), [&](const auto& c) {
+          return now_s_ - c.second.stamp_s <= params_.contact_silent_s;
+        })) {
+      // Everyone else went silent: this vehicle is the one cut off, most likely. It stops
+      // where the others expect a lost vehicle to be, and joins again when it hears a convoy.
+      role_ = Role::kIdle;
+      auction_.release();
+      convoy_pd_->leave();
+      return;
+    }
     // The leader is gone and this vehicle heads the chain now: it drives the rest of the
     // route, from the leg it is on (back to the first point would turn the convoy round).
     const auto& task = won_task_;

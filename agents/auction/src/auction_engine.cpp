@@ -1,6 +1,7 @@
 #include "convoy/auction/auction_engine.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "convoy/auction/dubins_bid.h"
 
@@ -58,6 +59,17 @@ void AuctionEngine::restore_vehicle(const std::string& name) {
   restored_after_task_[name] = max_task_id_;
 }
 
+void AuctionEngine::release() {
+  if (left_) return;
+  assigned_ = false;
+  chain_.clear();
+  merge_leader_.clear();
+  for (auto& [id, a] : auctions_) {
+    const auto& c = a.task.chain;
+    a.bidding = !a.closed && std::find(c.begin(), c.end(), self_) == c.end();
+  }
+}
+
 void AuctionEngine::leave() {
   left_ = true;
   assigned_ = true;  // never bids again
@@ -108,10 +120,12 @@ void AuctionEngine::recompute_chain() {
 
 void AuctionEngine::resolve_conflict(const fleet::Task& incoming) {
   for (auto& [id, a] : auctions_) {
-    // Only a claim of the convoy as this vehicle knows it now: one whose claimant or
-    // vehicles ahead were lost since is history (a vehicle cut off and heard again).
+    // Only claims from one auction's close (posted within a bid window of each other), of
+    // the convoy as this vehicle knows it now: one whose claimant or vehicles ahead were lost
+    // since, or a late copy of a claim made during a partition, is history.
     if (a.voided || a.task.kind != fleet::TaskKind::kConvoy ||
-        !same_place(a.task.chain, incoming.chain) || !starts_with(chain_, a.task.chain)) {
+        !same_place(a.task.chain, incoming.chain) || !starts_with(chain_, a.task.chain) ||
+        std::abs(a.task.posted_s - incoming.posted_s) > params_.bid_window_s) {
       continue;
     }
     const bool incoming_keeps = incoming.chain.back() < a.task.chain.back();

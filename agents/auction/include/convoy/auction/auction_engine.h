@@ -96,6 +96,9 @@ class AuctionEngine {
   /// This vehicle leads a convoy that is behind the one `leader` leads (empty: none): it bids
   /// on that convoy's tasks as a block (see the top). Ignored unless it leads.
   void merge_behind(const std::string& leader);
+  /// This vehicle drops out of its convoy without leaving for good (it hears nobody): free,
+  /// its chain forgotten, it bids again on the tasks it hears from now on.
+  void release();
   /// This vehicle leaves the convoy for good (a return command): out of its own chain, and it
   /// bids on, wins and posts nothing from now on.
   void leave();
