@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -262,6 +263,19 @@ TEST(AuctionEngine, TheKeeperIgnoresTheVoidedClaim) {
   EXPECT_FALSE(b.tick(0.1, Pose{}).withdrawn);
 }
 
+// The "follow me" task `issuer` posts at the tail of `chain`.
+fleet::Task follow_me(std::uint32_t id, const std::string& issuer, std::vector<std::string> chain,
+                      double posted_s) {
+  fleet::Task t;
+  t.task_id = id;
+  t.kind = fleet::TaskKind::kConvoy;
+  t.issuer = issuer;
+  t.target = issuer;
+  t.chain = std::move(chain);
+  t.posted_s = posted_s;
+  return t;
+}
+
 // `name` wins a waypoint task alone and posts its "follow me" task (id 2); returns the time.
 double lead_alone(AuctionEngine& e) {
   fleet::Task route;
@@ -292,7 +306,7 @@ TEST(AuctionEngine, AVehicleThatCouldJoinMakesTheTailReopenSoon) {
   const auto step = t.tick(won_s + 6.1, Pose{});
   ASSERT_TRUE(posted(step).has_value());
   EXPECT_EQ(posted(step)->chain, (std::vector<std::string>{"t"}));
-  t.note_candidate("t");  // itself, or one in the chain, is no candidate
+  t.note_candidate("t");        // itself, or one in the chain, is no candidate
   t.tick(won_s + 8.2, Pose{});  // that task closes
   EXPECT_FALSE(posted(t.tick(won_s + 12.0, Pose{})).has_value());
 }
@@ -301,27 +315,16 @@ TEST(AuctionEngine, AConvoyBehindAnotherJoinsItsTailAsABlock) {
   // x leads [x, y]; after a partition it finds the convoy [a, b] ahead of it.
   AuctionEngine x("x", AuctionParams{});
   const double won_s = lead_alone(x);
-  fleet::Task from_y;
-  from_y.task_id = 3;
-  from_y.kind = fleet::TaskKind::kConvoy;
-  from_y.issuer = "y";
-  from_y.target = "y";
-  from_y.chain = {"x", "y"};
-  from_y.posted_s = won_s;
+  const fleet::Task from_y = follow_me(3, "y", {"x", "y"}, won_s);
   x.on_bid(fleet::Bid{2, "y", 3.0, won_s});
   x.on_task(from_y);
   x.tick(won_s + 2.1, Pose{});  // y's task closes (nobody else to join)
   ASSERT_EQ(x.chain(), (std::vector<std::string>{"x", "y"}));
-  fleet::Task tail;  // b re-opens [a, b]; its ids are counted apart from ours
-  tail.task_id = 3;
-  tail.kind = fleet::TaskKind::kConvoy;
-  tail.issuer = "b";
-  tail.target = "b";
-  tail.chain = {"a", "b"};
-  tail.posted_s = 40.0;
-  x.on_task(tail);
+  // b re-opens [a, b]; its ids are counted apart from ours.
+  x.on_task(follow_me(3, "b", {"a", "b"}, 40.0));
   // Not told it is behind, a leader never bids.
-  for (const auto& m : x.tick(40.0, Pose{}).to_send) EXPECT_FALSE(std::holds_alternative<fleet::Bid>(m));
+  for (const auto& m : x.tick(40.0, Pose{}).to_send)
+    EXPECT_FALSE(std::holds_alternative<fleet::Bid>(m));
   x.merge_behind("a");
   bool bid = false;
   for (const auto& m : x.tick(40.6, Pose{}).to_send) bid |= std::holds_alternative<fleet::Bid>(m);
@@ -347,24 +350,13 @@ TEST(AuctionEngine, AConvoyBehindAnotherJoinsItsTailAsABlock) {
 TEST(AuctionEngine, AFollowerIsNoBlockToMerge) {
   // Only a leader bids for its convoy: y, told so, stays where it is.
   AuctionEngine y("y", AuctionParams{});
-  fleet::Task from_x;
-  from_x.task_id = 2;
-  from_x.kind = fleet::TaskKind::kConvoy;
-  from_x.issuer = "x";
-  from_x.target = "x";
-  from_x.chain = {"x"};
-  y.on_task(from_x);
+  y.on_task(follow_me(2, "x", {"x"}, 0.0));
   y.tick(0.0, Pose{});
   ASSERT_TRUE(y.tick(2.1, Pose{}).won.has_value());
-  fleet::Task tail = from_x;
-  tail.task_id = 7;
-  tail.issuer = "b";
-  tail.target = "b";
-  tail.chain = {"a", "b"};
-  tail.posted_s = 10.0;
-  y.on_task(tail);
+  y.on_task(follow_me(7, "b", {"a", "b"}, 10.0));
   y.merge_behind("a");
-  for (const auto& m : y.tick(10.0, Pose{}).to_send) EXPECT_FALSE(std::holds_alternative<fleet::Bid>(m));
+  for (const auto& m : y.tick(10.0, Pose{}).to_send)
+    EXPECT_FALSE(std::holds_alternative<fleet::Bid>(m));
   EXPECT_FALSE(y.tick(12.1, Pose{}).won.has_value());
 }
 

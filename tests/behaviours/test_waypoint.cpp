@@ -211,8 +211,8 @@ TEST(BhvWaypoint, AssignRestartsACompletedRoute) {
 }
 
 // A 100 m square, two laps unrolled: legs 1..7 join its corners.
-const std::vector<Point2> kSquareTwice = {{0, 0},   {100, 0}, {100, 100}, {0, 100},
-                                          {0, 0},   {100, 0}, {100, 100}, {0, 100}};
+const std::vector<Point2> kSquareTwice = {{0, 0}, {100, 0}, {100, 100}, {0, 100},
+                                          {0, 0}, {100, 0}, {100, 100}, {0, 100}};
 
 TEST(ResumeLeg, PicksTheNearestLegInTheLapTheProgressSays) {
   // Halfway up the east side: leg 2 in the first lap (150 m driven), leg 6 in the second.

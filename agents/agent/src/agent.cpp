@@ -101,12 +101,12 @@ void Agent::handle(const fleet::FleetMessage& message) {
     // Leading a convoy of its own (a partition healed): the convoy behind joins the other's
     // tail as a block. Its leader bids for that; the other's tail re-opens for it.
     if (n->role == Role::kLeader && auction_.rank_of(n->vehicle) < 0) {
-      const helm::Contact other{n->vehicle, n->x_m, n->y_m, n->heading_deg, n->speed_mps,
-                                n->stamp_s};
+      const helm::Contact other{n->vehicle,     n->x_m,       n->y_m,
+                                n->heading_deg, n->speed_mps, n->stamp_s};
       std::optional<helm::Contact> ours;  // our convoy's leader
       if (role_ == Role::kLeader && have_position_) {
-        ours = helm::Contact{params_.name,      last_position_.x_m, last_position_.y_m,
-                             last_heading_deg_, 0.0,                0.0};
+        ours = helm::Contact{
+            params_.name, last_position_.x_m, last_position_.y_m, last_heading_deg_, 0.0, 0.0};
       } else if (!auction_.chain().empty()) {
         const auto it = contacts_.find(auction_.chain().front());
         if (it != contacts_.end()) ours = it->second;

@@ -86,7 +86,9 @@ void AuctionEngine::note_candidate(const std::string& name) {
   }
 }
 
-void AuctionEngine::merge_behind(const std::string& leader) { merge_leader_ = leader; }
+void AuctionEngine::merge_behind(const std::string& leader) {
+  merge_leader_ = leader;
+}
 
 bool AuctionEngine::merging_into(const fleet::Task& task) const {
   if (merge_leader_.empty() || left_ || !assigned_ || task.kind != fleet::TaskKind::kConvoy ||

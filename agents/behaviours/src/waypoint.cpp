@@ -40,8 +40,8 @@ std::size_t resume_leg(const std::vector<Point2>& route, Point2 at, double progr
     const double length_m = std::hypot(lx, ly);
     double along_m = 0.0;
     if (length_m > 1e-9) {
-      along_m = std::clamp(((at.x_m - a.x_m) * lx + (at.y_m - a.y_m) * ly) / length_m, 0.0,
-                           length_m);
+      along_m =
+          std::clamp(((at.x_m - a.x_m) * lx + (at.y_m - a.y_m) * ly) / length_m, 0.0, length_m);
     }
     const double fx = length_m > 1e-9 ? a.x_m + along_m * lx / length_m : a.x_m;
     const double fy = length_m > 1e-9 ? a.y_m + along_m * ly / length_m : a.y_m;

@@ -141,8 +141,8 @@ class AuctionEngine {
   bool repost_due_ = false;            ///< our open task's id clashed with another issuer's
   bool left_ = false;
   std::vector<std::vector<std::string>> void_chains_;  ///< voided claims: chain up to claimant
-  std::vector<std::string> candidates_;  ///< heard since the last re-open, could join
-  std::string merge_leader_;             ///< merge_behind()
+  std::vector<std::string> candidates_;                ///< heard since the last re-open, could join
+  std::string merge_leader_;                           ///< merge_behind()
 };
 
 }  // namespace convoy::auction
