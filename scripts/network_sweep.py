@@ -125,17 +125,29 @@ def range_series(log_path, out_dir):
     return rows
 
 
-def back_in_range_s(series, heal_s):
-    """Seconds after heal_s until every follower has been in range again (the slowest one);
-    None if one never gets back."""
-    worst = 0.0
-    for v in sorted({r["vehicle"] for r in series}):
-        after = [r for r in series if r["vehicle"] == v and r["t"] >= heal_s]
-        back = next((r["t"] for r in after if r["in"]), None)
-        if back is None:
-            return None
-        worst = max(worst, back - heal_s)
-    return worst
+# After a heal the convoy counts as back once every follower is in range at the same time
+# and stays so this long (sim s): a follower passing through its range on the way does not.
+BACK_HOLD_S = 10.0
+
+
+def back_in_range_s(series, heal_s, hold_s=BACK_HOLD_S):
+    """Seconds after heal_s until every follower is in range at once and stays in range for
+    hold_s (or to the end of the run); None if that never happens."""
+    by_t = {}
+    for r in series:
+        if r["t"] >= heal_s:
+            by_t.setdefault(r["t"], []).append(r["in"])
+    times = sorted(by_t)
+    start = None
+    for t in times:
+        if not all(by_t[t]):
+            start = None
+            continue
+        if start is None:
+            start = t
+        if t - start >= hold_s:
+            return start - heal_s
+    return None if start is None else start - heal_s
 
 
 def noticed_lost_s(workdir, cut_start_s, cut_hosts):
@@ -225,6 +237,10 @@ def run_cell(cell, qos_set, out, domain, warp, backend="inprocess"):
         "datagrams_cut": sum(s.get("net_cut", 0) for s in agents_st.values()),
         "cap_dropped": sum(s.get("net_cap_dropped", 0) for s in agents_st.values()),
         "write_failures": sum(s.get("write_failures", 0) for s in agents_st.values()),
+        # Trajectory points the followers queued, and the seqs skipped between them (lost and
+        # never repaired, or never sent to them across a re-formation).
+        "points_queued": int(sum(s.get("points_queued", 0) for s in agents_st.values())),
+        "points_missing": int(sum(s.get("points_missing", 0) for s in agents_st.values())),
     })
     series = range_series(log_path, os.path.join(work, "report"))
     if cell["cut"] is not None:
@@ -249,19 +265,22 @@ def write_report(rows, refs, out):
              "collisions from the ground station's log; `bench` is convoy_bench's PTIC(all) with "
              "the same loss or latency on its in-memory bus.", "",
              "| cell | QoS set | PTIC(all) | bench | I_s | collisions | min sep (m) | formed | "
-             "back in range (s) | wire B/s/vehicle | lost / cut datagrams | discovery (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "back in range (s) | wire B/s/vehicle | lost / cut datagrams | points missing / "
+             "queued | discovery (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if r.get("error"):
             lines.append("| %s | %s | failed: %s |" % (r["cell"], r["qos_set"], r["error"]))
             continue
         ref = refs.get(r["cell"], {})
-        lines.append("| %s | %s | %.3f | %s | %.3f | %d | %s | %s | %s | %s | %d / %d | %s |" % (
-            r["cell"], r["qos_set"], r["ptic_all"], fmt(ref.get("ptic"), "%.3f"), r["I_s"],
-            r["collisions"], fmt(r["min_separation_m"]), "yes" if r["formed"] else "NO",
-            fmt(r.get("back_in_range_s"), "%.0f"),
-            fmt(r.get("wire_bytes_per_sim_s_per_vehicle"), "%.0f"), r["datagrams_lost"],
-            r["datagrams_cut"], fmt(r.get("discovery_wall_s"), "%.1f")))
+        lines.append("| %s | %s | %.3f | %s | %.3f | %d | %s | %s | %s | %s | %d / %d | %s / %s "
+                     "| %s |" % (
+                         r["cell"], r["qos_set"], r["ptic_all"], fmt(ref.get("ptic"), "%.3f"),
+                         r["I_s"], r["collisions"], fmt(r["min_separation_m"]),
+                         "yes" if r["formed"] else "NO", fmt(r.get("back_in_range_s"), "%.0f"),
+                         fmt(r.get("wire_bytes_per_sim_s_per_vehicle"), "%.0f"),
+                         r["datagrams_lost"], r["datagrams_cut"], r.get("points_missing", "–"),
+                         r.get("points_queued", "–"), fmt(r.get("discovery_wall_s"), "%.1f")))
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     plot(rows, out)

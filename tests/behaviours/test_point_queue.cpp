@@ -62,6 +62,20 @@ TEST(PointQueue, PushIgnoresNonIncreasingSeq) {
   EXPECT_DOUBLE_EQ(q.points()[2].y_m, 5.0);
 }
 
+TEST(PointQueue, CountsThePointsQueuedAndTheSeqsSkippedBetweenThem) {
+  PointQueue q(geometry());
+  q.push(pt(5, 0.0, 1.0));
+  q.push(pt(6, 0.0, 2.0));
+  q.push(pt(6, 0.0, 2.0));  // a repeat: neither
+  q.push(pt(9, 0.0, 3.0));  // 7 and 8 never came
+  TrajectoryPoint renumbered = pt(40, 0.0, 4.0);
+  renumbered.convoy_id = 2;  // a new order: nothing missing before its first point
+  q.push(renumbered);
+  q.clear();
+  EXPECT_EQ(q.points_queued(), 4u);
+  EXPECT_EQ(q.points_missing(), 2u);
+}
+
 TEST(PointQueue, AnotherConvoyIdStartsItsOwnOrder) {
   // A new leader (or the convoy this one merged into) numbers its points its own way: they
   // are queued even when numbered below the old leader's, and then ordered among themselves.

@@ -6,15 +6,15 @@ the ground station's log, never from the agents' own in-range flags:
 
   loss30              in-process: 30 % random loss on every link, lossy_radio QoS
   bursts              in-process: every link cut 2 s in every 10 s from t = 60 s
-  partition_leader    in-process: cal (the leader) cut off for 30 s at t = 200 s: eve leads
-                      the rest meanwhile, and the two convoys must merge after the heal
+  partition_follower  in-process: deb (k = 2) cut off for 30 s at t = 200 s: it stops, and
+                      rejoins at the tail when the convoy hears it again
   kernel_loss20       kernel: every host in a network namespace of its own behind a bridge,
                       nftables dropping 20 % of the fleet domain's UDP packets each host
                       receives (discovery and data) and none of the vehicle bus's
 
 Floors: the convoy forms, no collision (< 1 m), and PTIC(all) at least FLOOR_SHARE of
 convoy_bench's for the same mission without loss (loss30, bursts, kernel_loss20); after the
-partition the convoy is one again and every follower is back in range within HEAL_FLOOR_S.
+partition every follower is in range at once again, for 10 s, within HEAL_FLOOR_S.
 Every process is stopped at the end and the test fails if any of its processes or /dev/shm
 files outlive it.
 """
@@ -30,10 +30,10 @@ import convoy_fleet  # noqa: E402
 import network_sweep  # noqa: E402
 
 FLOOR_SHARE = 0.8
-# The issue's floor is 30 s; the sweep measured 4-39 s for this cell (docs/network.md: the
-# convoy that took over catches up from 15-25 m behind at 0.5 m/s at most). Before the merge
-# there was none: two convoys for good. This guards the merge with room for a loaded machine.
-HEAL_FLOOR_S = 60.0
+# The issue's floor is 30 s; the sweep measured 39-44 s (docs/network.md: the cut-off vehicle
+# stops where the others expect it and catches up from behind the tail at 0.3-0.5 m/s more
+# than the convoy). Before the rejoin fixes it was 60.5 s: this floor guards them.
+HEAL_FLOOR_S = 55.0
 KERNEL_LOSS_PERCENT = 20
 FAILURES = []
 
@@ -67,7 +67,7 @@ def inprocess(name, qos_set, out, domain):
     if cell["cut"] is not None and not row.get("error"):
         back = row.get("back_in_range_s")
         check(back is not None and back <= HEAL_FLOOR_S,
-              "every follower back in range %s s after the heal (floor %.0f s)"
+              "every follower in range at once again %s s after the heal (floor %.0f s)"
               % ("never" if back is None else "%.0f" % back, HEAL_FLOOR_S))
 
 
@@ -97,10 +97,10 @@ def kernel_loss20(out, domain):
 CELLS = {
     "loss30": lambda out, d: inprocess("loss_30", "lossy_radio", out, d),
     "bursts": lambda out, d: inprocess("bursts_2s", "lossy_radio", out, d),
-    "partition_leader": lambda out, d: inprocess("partition_leader", "lossy_radio", out, d),
+    "partition_follower": lambda out, d: inprocess("partition_follower", "lossy_radio", out, d),
     "kernel_loss20": kernel_loss20,
 }
-DOMAINS = {"loss30": 104, "bursts": 106, "partition_leader": 108, "kernel_loss20": 68}
+DOMAINS = {"loss30": 104, "bursts": 106, "partition_follower": 108, "kernel_loss20": 68}
 
 
 def main():

@@ -446,6 +446,8 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
       role_ == Role::kLeader && waypoint_->state() == helm::BehaviourState::kComplete;
   snapshot_.activity = activity(nav);
   snapshot_.last_command_id = last_command_id_;
+  snapshot_.points_queued = convoy_pd_->queue().points_queued();
+  snapshot_.points_missing = convoy_pd_->queue().points_missing();
 
   publish_periodic(now_s, nav);
 

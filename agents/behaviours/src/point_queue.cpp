@@ -22,9 +22,10 @@ double gap(const fleet::TrajectoryPoint& a, const fleet::TrajectoryPoint& b) {
 }  // namespace
 
 bool PointQueue::push(const fleet::TrajectoryPoint& point) {
-  if (newest_seq_ && point.convoy_id == newest_convoy_id_ && point.seq <= *newest_seq_) {
-    return false;
-  }
+  const bool same_order = newest_seq_ && point.convoy_id == newest_convoy_id_;
+  if (same_order && point.seq <= *newest_seq_) return false;
+  if (same_order) missing_ += point.seq - *newest_seq_ - 1;
+  ++queued_;
   newest_convoy_id_ = point.convoy_id;
   if (!points_.empty()) trail_length_m_ += gap(points_.back(), point);
   points_.push_back(point);

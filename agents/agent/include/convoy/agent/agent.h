@@ -68,6 +68,10 @@ struct AgentSnapshot {
   bool guard_slowed = false;  ///< the safety guard slowed the helm's speed this tick
   bool guard_turned = false;  ///< ... or turned to another course
   bool guard_pivot = false;   ///< ... turning on the spot to it first (boxed in)
+  /// Trajectory points this vehicle queued as a follower, and those missing between them
+  /// (PointQueue::points_missing), over the whole run.
+  std::uint64_t points_queued = 0;
+  std::uint64_t points_missing = 0;
 };
 
 class Agent {

@@ -47,6 +47,11 @@ class PointQueue {
   /// are ignored. A point of another convoy id (a new leader's, or a convoy this one merged
   /// into) starts its seeding order afresh. Returns whether it was queued.
   bool push(const fleet::TrajectoryPoint& point);
+  /// Points queued so far, and points missing between them: the seqs skipped from one
+  /// queued point to the next of the same convoy id (lost on the way, never repaired, or
+  /// never sent to this vehicle). Both kept across clear().
+  std::uint64_t points_queued() const { return queued_; }
+  std::uint64_t points_missing() const { return missing_; }
   /// The seq of the newest point queued so far, if any (kept across clear()).
   std::optional<std::uint64_t> newest_seq() const { return newest_seq_; }
 
@@ -83,6 +88,8 @@ class PointQueue {
   double trail_length_m_ = 0.0;  ///< sum of |p_i -> p_i+1| over the queue, kept incrementally
   std::optional<std::uint64_t> newest_seq_;
   std::uint32_t newest_convoy_id_ = 0;
+  std::uint64_t queued_ = 0;
+  std::uint64_t missing_ = 0;
 };
 
 }  // namespace convoy::behaviours
