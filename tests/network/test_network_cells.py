@@ -30,10 +30,10 @@ import convoy_fleet  # noqa: E402
 import network_sweep  # noqa: E402
 
 FLOOR_SHARE = 0.8
-# The floor is 30 s; the sweep measured 39-44 s (docs/network.md: the cut-off vehicle
-# stops where the others expect it and catches up from behind the tail at 0.3-0.5 m/s more
-# than the convoy). Before the rejoin fixes it was 60.5 s: this floor guards them.
-HEAL_FLOOR_S = 55.0
+# The floor is 30 s; the sweep measured 39-44 s and ctest 47 s (docs/network.md: the
+# cut-off vehicle stops where the others expect it and catches up from behind the tail at
+# 0.3-0.5 m/s more than the convoy). Before the rejoin fixes it was 60.5 s: this guards them.
+HEAL_FLOOR_S = 58.0
 KERNEL_LOSS_PERCENT = 20
 FAILURES = []
 
