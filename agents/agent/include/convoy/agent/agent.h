@@ -9,6 +9,11 @@
 // the operating region run in every role but idle. Every received sample is sanitised; bad
 // ones are dropped and counted.
 //
+// Partitions: a follower whose leader is lost while it hears nobody at all is the one cut off,
+// most likely: it stops, free, where the others expect a lost vehicle, and joins again by
+// auction when it hears a convoy. A leader that hears the leader of another convoy ahead of
+// it merges its convoy behind that one's tail (AuctionEngine::merge_behind).
+//
 // Ground commands: each applies to one named vehicle or to all, and is applied once per
 // command id (re-sent copies are ignored, so a late copy of an old halt cannot undo a resume).
 // Halt gives zero thrust while the autonomy goes on (auctions, queues, reports), so resume
