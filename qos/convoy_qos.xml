@@ -29,7 +29,8 @@
          maxInitialPeersRange covers up to 64 participants per domain). convoy_shm: shared
          memory between local processes, for the user data. convoy_udp: UDPv4 on every
          interface with datagrams under a common MTU, for containers and hosts (shared memory
-         does not cross network namespaces) and for packet-level network degradation. -->
+         does not cross network namespaces) and for packet-level network degradation.
+         convoy_local_narrow: convoy_local with datagrams under 1400 B (the narrow_radio set). -->
     <transport_descriptors>
       <transport_descriptor>
         <transport_id>convoy_local</transport_id>
@@ -44,6 +45,13 @@
       <transport_descriptor>
         <transport_id>convoy_udp</transport_id>
         <type>UDPv4</type>
+        <maxMessageSize>1400</maxMessageSize>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>convoy_local_narrow</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+        <maxInitialPeersRange>64</maxInitialPeersRange>
         <maxMessageSize>1400</maxMessageSize>
       </transport_descriptor>
     </transport_descriptors>
@@ -602,6 +610,257 @@
         <durability><kind>VOLATILE</kind></durability>
         <lifespan><duration><sec>3</sec></duration></lifespan>
       </qos>
+    </data_writer>
+
+    <!-- ==== the narrow_radio set: a telemetry radio of tens of kbit/s, for time warp 1 ====
+
+         Measured on a 64 kbit/s link (docs/network.md): the default set sent 14.6 kB per second
+         per vehicle at warp 1, twice what the radio carries, in 69 datagrams, each with 62 B of
+         headers and Fast DDS's 60 B statistics submessage. A third of the datagrams were
+         liveliness (2 a second to every peer, each acknowledged), and the 50-100 ms
+         heartbeats with their acknowledgements another quarter; and discovery never
+         completed: each vehicle's 13 endpoint descriptions, 30 kB to its peers at once,
+         overflowed the radio's queue and their repairs then filled the link. This set:
+         - static endpoint discovery (static_discovery.h): only participant announcements,
+           every 2 s, with a 6 s lease;
+         - no liveliness at all (no topic lease, no liveliness protocol, whose reliable
+           endpoints alone sent 2 acknowledgements a second to every peer): a vehicle that
+           dies is noticed by its participant's lease, and the agents drop a contact whose
+           reports stop;
+         - heartbeats of 0.25-0.5 s: a lost sample is repaired within a second. Positive
+           acknowledgements stay on: with them off (disablePositiveAcks) a reader that had
+           no data yet asked for a heartbeat ten times a second, for good;
+         - every fleet writer asynchronous;
+         - datagrams under 1400 B: a radio drops a large datagram whole;
+         - no statistics submessage (convoy.trim_statistics, statistics_trim.h): 60 B of every
+           datagram that only Fast DDS's statistics module reads.
+         Heartbeats run on wall time: this set is sized for warp 1 (the field). -->
+    <!-- A lease of 6 s with an announcement every 2 s rides out two lost announcements. -->
+    <participant profile_name="narrow_radio.convoy_participant">
+      <rtps>
+        <userTransports>
+          <transport_id>convoy_local_narrow</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <propertiesPolicy>
+          <properties>
+            <property><name>convoy.trim_statistics</name><value>true</value></property>
+            <!-- The short form of static discovery's endpoint list in the announcement: the
+                 long one made a ground station's announcement larger than a datagram, and
+                 Fast DDS drops a fragmented announcement from a participant it does not
+                 know yet. -->
+            <property>
+              <name>dds.discovery.static_edp.exchange_format</name>
+              <value>v1_Reduced</value>
+            </property>
+          </properties>
+        </propertiesPolicy>
+        <builtin>
+          <use_WriterLivelinessProtocol>false</use_WriterLivelinessProtocol>
+          <discovery_config>
+            <EDP>STATIC</EDP>
+            <leaseDuration><sec>6</sec></leaseDuration>
+            <leaseAnnouncement><sec>2</sec></leaseAnnouncement>
+          </discovery_config>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+    <participant profile_name="narrow_radio.convoy_participant_udp">
+      <rtps>
+        <userTransports>
+          <transport_id>convoy_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <propertiesPolicy>
+          <properties>
+            <property><name>convoy.trim_statistics</name><value>true</value></property>
+            <!-- The short form of static discovery's endpoint list in the announcement: the
+                 long one made a ground station's announcement larger than a datagram, and
+                 Fast DDS drops a fragmented announcement from a participant it does not
+                 know yet. -->
+            <property>
+              <name>dds.discovery.static_edp.exchange_format</name>
+              <value>v1_Reduced</value>
+            </property>
+          </properties>
+        </propertiesPolicy>
+        <builtin>
+          <use_WriterLivelinessProtocol>false</use_WriterLivelinessProtocol>
+          <discovery_config>
+            <EDP>STATIC</EDP>
+            <leaseDuration><sec>6</sec></leaseDuration>
+            <leaseAnnouncement><sec>2</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+    <!-- Points: a 0.5 s heartbeat (a point comes every 1-2 s of a hull at cruise). -->
+    <data_writer profile_name="narrow_radio.trajectory_point_writer">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>5000</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>5000</max_samples_per_instance>
+          <allocated_samples>200</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>0</sec><nanosec>20000000</nanosec></max_blocking_time>
+        </reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>500000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_writer profile_name="narrow_radio.neighbour_error_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <lifespan><duration><sec>3</sec></duration></lifespan>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="narrow_radio.neighbour_error_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <lifespan><duration><sec>3</sec></duration></lifespan>
+      </qos>
+    </data_reader>
+    <!-- Node reports without liveliness or deadline, on both sides: with static discovery
+         a reader sees a remote writer's default QoS, and would not match it if it asked for
+         a lease or a deadline. The agents drop a contact whose reports stop by themselves. -->
+    <data_writer profile_name="narrow_radio.node_report_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="narrow_radio.node_report_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+    <data_writer profile_name="narrow_radio.task_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>2000</max_samples>
+          <max_instances>2000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>500000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <!-- Bids: repaired within the 2 s bid window. -->
+    <data_writer profile_name="narrow_radio.bid_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>10000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>250000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_writer profile_name="narrow_radio.convoy_status_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>500</max_samples>
+          <max_instances>500</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <data_writer profile_name="narrow_radio.ground_command_writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>500000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
   </profiles>
 </dds>

@@ -28,7 +28,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import convoy_fleet  # noqa: E402
 import network_kernel  # noqa: E402
 
-QOS_SETS = ["default", "lossy_radio"]
+QOS_SETS = ["default", "lossy_radio", "narrow_radio"]
+# narrow_radio is sized for warp 1 (its heartbeats and leases run on wall time) and for caps:
+# the sweep runs it on the cap cells only, unless --only names other cells.
+SET_GROUPS = {"narrow_radio": {"cap"}}
 NAMES = ["abe", "ben", "cal", "deb", "eve"]
 UDP_IP_HEADER_BYTES = 28  # per datagram on the wire, beyond the RTPS bytes counted
 PAYLOAD_BPS = 478  # fleet payload per vehicle per sim second, measured (docs/network.md)
@@ -77,7 +80,7 @@ def cells(laps):
         add("delay_%dms" % ms, "delay", ms,
             phase("delay_ms: %g jitter_ms: %g" % (ms, 0.2 * ms)) if ms else nothing,
             bench={"latency_s": ms / 1000.0})
-    for kbit in (1000, 256, 64):
+    for kbit in (1000, 256, 128, 64):
         add("cap_%dk" % kbit, "cap", kbit, phase("cap { kbit_per_s: %d queue_ms: 500 }" % kbit))
     hosts = " ".join('from: "%s"' % v for v in NAMES) + ' from: "ground_station"'
     add("cap_64k_shared", "cap", "64 shared",
@@ -341,6 +344,9 @@ def main():
     ap.add_argument("--qos-sets", nargs="+", default=QOS_SETS)
     ap.add_argument("--laps", type=int, default=2)
     ap.add_argument("--warp", type=float, default=10.0)
+    ap.add_argument("--cap-warp", type=float, default=1.0,
+                    help="time warp of the bandwidth-cap cells: at warp 1 the wall-clock part "
+                         "of the DDS traffic (heartbeats, announcements) weighs as in the field")
     ap.add_argument("--backend", choices=["inprocess", "kernel"], default="inprocess",
                     help="degrade in-process (the transport decorator) or in the kernel "
                          "(a network namespace per host, nftables, htb; root)")
@@ -361,7 +367,10 @@ def main():
     refs = {}
     bench_cache = {}
     rows = []
-    total = len(names) * len(a.qos_sets)
+    def sets_for(cell):
+        return [qs for qs in a.qos_sets
+                if a.only or cell["group"] in SET_GROUPS.get(qs, {cell["group"]})]
+    total = sum(len(sets_for(matrix[n])) for n in names)
     done = 0
     for n in names:
         cell = matrix[n]
@@ -370,10 +379,11 @@ def main():
             bench_cache[key] = bench(a.laps, *key)
         refs[n] = {"ptic": bench_cache[key]["all"]["ptic"],
                    "collisions": bench_cache[key]["collisions"]}
-        for qs in a.qos_sets:
+        for qs in sets_for(cell):
             done += 1
             print("[%d/%d] %s, QoS %s ..." % (done, total, n, qs), end=" ", flush=True)
-            r = run_cell(cell, qs, a.out, a.domain, a.warp, a.backend)
+            warp = a.cap_warp if cell["group"] == "cap" else a.warp
+            r = run_cell(cell, qs, a.out, a.domain, warp, a.backend)
             rows.append(r)
             print("failed: %s" % r["error"] if r.get("error") else
                   "PTIC(all) %.3f (bench %.3f), collisions %d, %s s" %

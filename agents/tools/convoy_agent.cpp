@@ -15,6 +15,7 @@
 #include "convoy/common/shutdown.h"
 #include "convoy/dds/dds_fleet_port.h"
 #include "convoy/dds/network_emulation.h"
+#include "convoy/dds/static_discovery.h"
 #include "convoy/dds/topics.h"
 #include "convoy/dds/vehicle_bus.h"
 #include "convoy/mission/mission_loader.h"
@@ -69,9 +70,11 @@ int main(int argc, char** argv) {
       return 2;
     }
     std::vector<std::string> roles = convoy::dds::all_roles();
+    for (const auto& v : m.vehicles) dds.fleet_vehicles.push_back(v.name);
     const auto qos = convoy::dds::QosLibrary::load(dds, roles);
     const auto network = convoy::dds::NetworkEmulation::from_options(dds, name);
-    convoy::dds::Participant fleet(qos, dds.fleet_domain(), "agent_" + name, nullptr,
+    convoy::dds::Participant fleet(qos, dds.fleet_domain(),
+                                   convoy::dds::vehicle_participant_name(name), nullptr,
                                    network.get());
     convoy::dds::Participant bus(qos, dds.bus_domain(), "agent_" + name + "_bus");
     // The emulated network runs delays and caps at the sim's warp, which the bus clock tells.

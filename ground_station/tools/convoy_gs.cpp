@@ -76,12 +76,23 @@ struct ReportArgs {
   std::string out;
 };
 
+convoy::mission::MissionConfig mission_of(const Settings& s);
+
 // The DDS node is made on first use, so that `report` and `--help` need no network.
 class Station {
  public:
   explicit Station(const Settings& s) : settings_(s) {}
   GroundStation& get() {
-    if (!gs_) gs_ = std::make_unique<GroundStation>(settings_.dds);
+    if (!gs_) {
+      // The fleet's names, for static discovery (a command that needs no mission still runs
+      // without them: the participant says so if its profile needs them).
+      convoy::dds::DdsOptions dds = settings_.dds;
+      try {
+        for (const auto& v : mission_of(settings_).vehicles) dds.fleet_vehicles.push_back(v.name);
+      } catch (const convoy::ConfigError&) {
+      }
+      gs_ = std::make_unique<GroundStation>(dds);
+    }
     return *gs_;
   }
 

@@ -8,6 +8,8 @@ endfunction()
 convoy_dds_test(test_dds_fleet_port test_dds_fleet_port.cpp)
 convoy_dds_test(test_qos_profiles test_qos_profiles.cpp)
 convoy_dds_test(test_network_emulation test_network_emulation.cpp)
+convoy_dds_test(test_statistics_trim test_statistics_trim.cpp)
+convoy_dds_test(test_static_discovery test_static_discovery.cpp)
 target_link_libraries(test_network_emulation PRIVATE convoy_network_scenario)
 set_tests_properties(${test_network_emulation_TESTS} PROPERTIES LABELS "dds;network")
 

@@ -171,6 +171,63 @@ TEST_F(QosProfiles, LossyRadioSetOverridesSomeRolesAndKeepsTheRest) {
   }
 }
 
+TEST_F(QosProfiles, NarrowRadioSetCutsTheControlTrafficOfTheFleetOnly) {
+  DdsOptions o;
+  o.qos_set = "narrow_radio";
+  const QosLibrary narrow = QosLibrary::load(o, all_roles());
+  // The fleet participant changes, the vehicle bus keeps its profile.
+  EXPECT_EQ(narrow.fleet_participant_profile(), "narrow_radio.convoy_participant");
+  EXPECT_EQ(narrow.participant_profile(), "convoy_participant");
+  o.participant_profile = "convoy_participant_udp";
+  EXPECT_EQ(QosLibrary::load(o, all_roles()).fleet_participant_profile(),
+            "narrow_radio.convoy_participant_udp");
+  o.participant_profile = "convoy_participant_discovery_client";  // the set has none: kept
+  EXPECT_EQ(QosLibrary::load(o, all_roles()).fleet_participant_profile(),
+            "convoy_participant_discovery_client");
+  EXPECT_EQ(qos_->fleet_participant_profile(), "convoy_participant");
+
+  DomainParticipantQos p;
+  ASSERT_EQ(DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                narrow.fleet_participant_profile(), p),
+            ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(p.transport().user_transports.size(), 1u);
+  EXPECT_EQ(p.transport().user_transports[0]->max_message_size(), 1400u);
+  EXPECT_DOUBLE_EQ(seconds(p.wire_protocol().builtin.discovery_config.leaseDuration), 6.0);
+  EXPECT_TRUE(p.wire_protocol().builtin.discovery_config.use_STATIC_EndpointDiscoveryProtocol);
+  EXPECT_FALSE(p.wire_protocol().builtin.use_WriterLivelinessProtocol);
+
+  const std::vector<std::string> fleet = {
+      kRoleTrajectoryPoint, kRoleNeighbourError, kRoleNodeReport, kRoleTask, kRoleBid,
+      kRoleConvoyStatus,    kRoleGroundCommand};
+  for (const std::string& role : fleet) {
+    const DataWriterQos w = writer(narrow.writer_profile(role));
+    const DataReaderQos r = reader(narrow.reader_profile(role));
+    EXPECT_EQ(narrow.writer_profile(role), "narrow_radio." + role + "_writer");
+    EXPECT_EQ(w.publish_mode().kind, ASYNCHRONOUS_PUBLISH_MODE) << role;
+    // No topic liveliness: its assertions were a third of the datagrams.
+    EXPECT_EQ(w.liveliness().lease_duration, eprosima::fastrtps::c_TimeInfinite) << role;
+    EXPECT_EQ(r.liveliness().lease_duration, eprosima::fastrtps::c_TimeInfinite) << role;
+    if (w.reliability().kind == RELIABLE_RELIABILITY_QOS) {
+      // Heartbeats at most 4 a second. Positive acknowledgements stay on: a reader that has
+      // them on matches no writer that has them off, and static discovery shows it the default.
+      EXPECT_FALSE(w.reliable_writer_qos().disable_positive_acks.enabled) << role;
+      EXPECT_FALSE(r.reliable_reader_qos().disable_positive_ACKs.enabled) << role;
+      EXPECT_GE(seconds(w.reliable_writer_qos().times.heartbeatPeriod), 0.25) << role;
+      EXPECT_EQ(r.reliability().kind, RELIABLE_RELIABILITY_QOS) << role;
+    }
+    EXPECT_EQ(w.durability().kind, writer(role + "_writer").durability().kind) << role;
+    // Static discovery shows a reader the remote writer's default deadline (infinite).
+    EXPECT_EQ(r.deadline().period, eprosima::fastrtps::c_TimeInfinite) << role;
+    EXPECT_EQ(w.data_sharing().kind(), OFF) << role;
+  }
+  // Points still must not be lost.
+  EXPECT_EQ(writer(narrow.writer_profile(kRoleTrajectoryPoint)).history().kind,
+            KEEP_ALL_HISTORY_QOS);
+  // The vehicle bus is never the radio's.
+  EXPECT_EQ(narrow.writer_profile(kRoleNavigation), "navigation_writer");
+  EXPECT_EQ(narrow.writer_profile(kRoleSimClock), "sim_clock_writer");
+}
+
 TEST_F(QosProfiles, ParticipantProfiles) {
   auto* f = DomainParticipantFactory::get_instance();
   DomainParticipantQos p;

@@ -1,8 +1,11 @@
 #include "convoy/dds/participant.h"
 
+#include <algorithm>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "convoy/dds/network_emulation.h"
+#include "convoy/dds/static_discovery.h"
+#include "convoy/dds/statistics_trim.h"
 
 namespace convoy::dds {
 
@@ -10,30 +13,52 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 Participant::Participant(const QosLibrary& qos, int domain_id, const std::string& name,
                          fdds::DomainParticipantListener* listener)
-    : Participant(qos, domain_id, name, listener, nullptr) {}
+    : Participant(qos, qos.participant_profile(), domain_id, name, listener, nullptr) {}
 
 Participant::Participant(const QosLibrary& qos, int domain_id, const std::string& name,
                          fdds::DomainParticipantListener* listener, NetworkEmulation* network)
+    : Participant(qos, qos.fleet_participant_profile(), domain_id, name, listener, network) {}
+
+Participant::Participant(const QosLibrary& qos, const std::string& profile, int domain_id,
+                         const std::string& name, fdds::DomainParticipantListener* listener,
+                         NetworkEmulation* network)
     : qos_(qos) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos pq;
-  if (factory->get_participant_qos_from_profile(qos.participant_profile(), pq) !=
-      ReturnCode_t::RETCODE_OK) {
-    throw DdsError("dds: participant profile '" + qos.participant_profile() + "' not found in " +
-                   qos.file());
+  if (factory->get_participant_qos_from_profile(profile, pq) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("dds: participant profile '" + profile + "' not found in " + qos.file());
   }
   pq.name(name);
   if (network != nullptr) {
     network->install(pq);
     listener = network->listener(listener);
   }
+  install_statistics_trim(pq);  // outermost: an emulated radio sees the trimmed datagrams
+  auto& discovery = pq.wire_protocol().builtin.discovery_config;
+  static_edp_ = discovery.use_STATIC_EndpointDiscoveryProtocol;
+  if (static_edp_) {
+    if (qos.fleet_vehicles().empty()) {
+      throw DdsError("dds: participant profile '" + profile +
+                     "' uses static discovery, which needs the fleet's vehicle names");
+    }
+    const std::vector<std::string> names = fleet_participant_names(qos.fleet_vehicles());
+    const auto self = std::find(names.begin(), names.end(), name);
+    if (self == names.end()) {
+      throw DdsError("dds: participant '" + name +
+                     "' is not one of the fleet's, which static discovery needs (profile '" +
+                     profile + "')");
+    }
+    static_index_ = static_cast<int>(self - names.begin());
+    discovery.static_edp_xml_config(
+        ("data://" + static_edp_xml(names, fleet_endpoints(qos))).c_str());
+  }
   // Discovery callbacks reach the listener whatever the mask; no entity status goes to it.
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), pq, listener,
                                              fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("dds: cannot create participant '" + name + "' in domain " +
-                   std::to_string(domain_id) + " with profile '" + qos.participant_profile() +
-                   "' from " + qos.file());
+                   std::to_string(domain_id) + " with profile '" + profile + "' from " +
+                   qos.file());
   }
   if (network != nullptr) network->learn_self(participant_->guid().guidPrefix);
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
@@ -74,6 +99,9 @@ fdds::DataWriter* Participant::writer(fdds::Topic* topic, const std::string& rol
   if (publisher_->get_datawriter_qos_from_profile(profile, q) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("dds: writer profile '" + profile + "' not found in " + qos_.file());
   }
+  if (static_edp_)
+    q.endpoint().user_defined_id =
+        static_cast<std::int16_t>(endpoint_user_id(role, true, static_index_));
   fdds::DataWriter* w = publisher_->create_datawriter(topic, q, listener, mask);
   if (w == nullptr) {
     throw DdsError("dds: cannot create a writer on " + topic->get_name() + " with profile '" +
@@ -90,6 +118,9 @@ fdds::DataReader* Participant::reader(fdds::Topic* topic, const std::string& rol
   if (subscriber_->get_datareader_qos_from_profile(profile, q) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("dds: reader profile '" + profile + "' not found in " + qos_.file());
   }
+  if (static_edp_)
+    q.endpoint().user_defined_id =
+        static_cast<std::int16_t>(endpoint_user_id(role, false, static_index_));
   fdds::DataReader* r = subscriber_->create_datareader(topic, q, listener, mask);
   if (r == nullptr) {
     throw DdsError("dds: cannot create a reader on " + topic->get_name() + " with profile '" +

@@ -26,6 +26,11 @@ using eprosima::fastrtps::xmlparser::XMLProfileManager;
 
 namespace {
 
+bool participant_profile_exists(const std::string& name) {
+  eprosima::fastrtps::ParticipantAttributes pa;
+  return XMLProfileManager::fillParticipantAttributes(name, pa, false) == XMLP_ret::XML_OK;
+}
+
 bool writer_profile_exists(const std::string& name) {
   eprosima::fastrtps::PublisherAttributes a;
   return XMLProfileManager::fillPublisherAttributes(name, a, false) == XMLP_ret::XML_OK;
@@ -61,6 +66,7 @@ QosLibrary QosLibrary::load(const DdsOptions& options, const std::vector<std::st
   QosLibrary lib;
   lib.set_ = options.qos_set;
   lib.participant_profile_ = options.participant_profile;
+  lib.fleet_vehicles_ = options.fleet_vehicles;
   std::string source = "--qos";
   lib.file_ = options.qos_file;
   for (const char* env : {"FASTDDS_DEFAULT_PROFILES_FILE", "FASTRTPS_DEFAULT_PROFILES_FILE"}) {
@@ -102,12 +108,14 @@ QosLibrary QosLibrary::load(const DdsOptions& options, const std::vector<std::st
       g_loaded.insert(key);
     }
   }
-  eprosima::fastrtps::ParticipantAttributes pa;
-  if (XMLProfileManager::fillParticipantAttributes(lib.participant_profile_, pa, false) !=
-      XMLP_ret::XML_OK) {
+  if (!participant_profile_exists(lib.participant_profile_)) {
     throw ConfigError("qos: participant profile " + quote_value(lib.participant_profile_) +
                       " not found in " + lib.file_);
   }
+  lib.fleet_participant_profile_ = lib.participant_profile_;
+  const std::string fleet_in_set = lib.set_ + "." + lib.participant_profile_;
+  const bool set_has_participant = !lib.set_.empty() && participant_profile_exists(fleet_in_set);
+  if (set_has_participant) lib.fleet_participant_profile_ = fleet_in_set;
   for (const std::string& role : roles) {
     const std::string w = lib.writer_profile(role);
     const std::string r = lib.reader_profile(role);
@@ -119,7 +127,7 @@ QosLibrary QosLibrary::load(const DdsOptions& options, const std::vector<std::st
     }
   }
   if (!lib.set_.empty()) {  // a set overrides some role of some process: check them all
-    bool any = false;
+    bool any = set_has_participant;
     for (const std::string& role : all_roles()) {
       any |= lib.writer_profile(role) != role + "_writer" ||
              lib.reader_profile(role) != role + "_reader";

@@ -4,6 +4,7 @@
 // the vehicle bus domain D + 1, so a test can degrade one without touching the other.
 
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -19,6 +20,9 @@ struct DdsOptions {
   /// Network scenario file degrading the fleet participant in-process (network_emulation.h);
   /// empty: off.
   std::string network_scenario;
+  /// The fleet's vehicle names, set by each executable from its mission: a participant with
+  /// static discovery (static_discovery.h) can match only the participants it knows of.
+  std::vector<std::string> fleet_vehicles;
 
   int fleet_domain() const { return domain; }
   int bus_domain() const { return domain + 1; }

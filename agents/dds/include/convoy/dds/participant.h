@@ -39,8 +39,9 @@ class Participant {
   /// (not owned; must outlive the participant) hears discovery from the first announcement.
   Participant(const QosLibrary& qos, int domain_id, const std::string& name,
               fdds::DomainParticipantListener* listener = nullptr);
-  /// The same on the fleet network of one host: with `network` (not owned, must outlive the
-  /// participant; may be null) its transports are degraded as the scenario says.
+  /// A participant on the fleet network of one host, from the library's fleet participant
+  /// profile: with `network` (not owned, must outlive the participant; may be null) its
+  /// transports are degraded as the scenario says.
   Participant(const QosLibrary& qos, int domain_id, const std::string& name,
               fdds::DomainParticipantListener* listener, NetworkEmulation* network);
   ~Participant();
@@ -68,6 +69,9 @@ class Participant {
   const QosLibrary& qos() const { return qos_; }
 
  private:
+  Participant(const QosLibrary& qos, const std::string& profile, int domain_id,
+              const std::string& name, fdds::DomainParticipantListener* listener,
+              NetworkEmulation* network);
   fdds::Topic* make_topic(const std::string& topic_name, const std::string& type_name,
                           fdds::TypeSupport (*make_type)());
 
@@ -76,6 +80,8 @@ class Participant {
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, fdds::Topic*> topics_;
+  bool static_edp_ = false;  ///< endpoints are numbered by role (static_discovery.h)
+  int static_index_ = 0;     ///< this participant's place in the fleet's names
 };
 
 /// Takes every sample waiting in `reader` (valid data only, own samples skipped when `self` is

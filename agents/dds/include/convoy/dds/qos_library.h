@@ -5,8 +5,9 @@
 // profile this process will use is checked up front).
 //
 // Profiles are named "<role>_writer" / "<role>_reader" (roles in topics.h); with a profile set
-// S, "S.<role>_writer" is used where the file has it. Every failure is a ConfigError naming the
-// file and the profile.
+// S, "S.<role>_writer" is used where the file has it, and "S.<participant profile>" for the
+// fleet participant (a narrow radio changes its transport and timing, never the vehicle bus's).
+// Every failure is a ConfigError naming the file and the profile.
 
 #include <string>
 #include <vector>
@@ -23,7 +24,13 @@ class QosLibrary {
   static QosLibrary load(const DdsOptions& options, const std::vector<std::string>& roles);
 
   const std::string& file() const { return file_; }
+  /// The participant profile of the vehicle bus (and of anything not on the fleet network).
   const std::string& participant_profile() const { return participant_profile_; }
+  /// The fleet participant's profile: the set's override of participant_profile() if the file
+  /// has one, else participant_profile().
+  const std::string& fleet_participant_profile() const { return fleet_participant_profile_; }
+  /// The fleet's vehicle names (DdsOptions::fleet_vehicles).
+  const std::vector<std::string>& fleet_vehicles() const { return fleet_vehicles_; }
   std::string writer_profile(const std::string& role) const;
   std::string reader_profile(const std::string& role) const;
 
@@ -32,6 +39,8 @@ class QosLibrary {
   std::string file_;
   std::string set_;
   std::string participant_profile_;
+  std::string fleet_participant_profile_;
+  std::vector<std::string> fleet_vehicles_;
 };
 
 /// The qos/convoy_qos.xml that ships with the project: next to build/bin (../../qos), in an
