@@ -8,12 +8,16 @@ the ground station's log, never from the agents' own in-range flags:
   bursts              in-process: every link cut 2 s in every 10 s from t = 60 s
   partition_follower  in-process: deb (k = 2) cut off for 30 s at t = 200 s: it stops, and
                       rejoins at the tail when the convoy hears it again
+  radio_64k           in-process: every host capped at 64 kbit/s with a 500 ms queue,
+                      narrow_radio QoS. Discovery runs before the sim clock, so at warp 1
+                      on the link as in the field (the default set never completes it);
+                      the convoy then runs at warp 10 (the sweep measures warp 1 throughout)
   kernel_loss20       kernel: every host in a network namespace of its own behind a bridge,
                       nftables dropping 20 % of the fleet domain's UDP packets each host
                       receives (discovery and data) and none of the vehicle bus's
 
 Floors: the convoy forms, no collision (< 1 m), and PTIC(all) at least FLOOR_SHARE of
-convoy_bench's for the same mission without loss (loss30, bursts, kernel_loss20); after the
+convoy_bench's for the same mission without loss (loss30, bursts, radio_64k, kernel_loss20); after the
 partition every follower is in range at once again, for 10 s, within HEAL_FLOOR_S.
 Every process is stopped at the end and the test fails if any of its processes or /dev/shm
 files outlive it.
@@ -62,6 +66,9 @@ def judge(row, lossless):
 def inprocess(name, qos_set, out, domain):
     cell = network_sweep.cells(laps=1)[name]
     row = network_sweep.run_cell(cell, qos_set, out, domain, 10.0)
+    if cell["group"] == "cap" and not row.get("error"):
+        print("wire %.0f B per sim s per vehicle, %d datagrams dropped by the cap"
+              % (row["wire_bytes_per_sim_s_per_vehicle"] or 0, row["cap_dropped"]))
     lossless = network_sweep.bench(1, 5)["all"]["ptic"]
     judge(row, lossless)
     if cell["cut"] is not None and not row.get("error"):
@@ -98,9 +105,11 @@ CELLS = {
     "loss30": lambda out, d: inprocess("loss_30", "lossy_radio", out, d),
     "bursts": lambda out, d: inprocess("bursts_2s", "lossy_radio", out, d),
     "partition_follower": lambda out, d: inprocess("partition_follower", "lossy_radio", out, d),
+    "radio_64k": lambda out, d: inprocess("cap_64k", "narrow_radio", out, d),
     "kernel_loss20": kernel_loss20,
 }
-DOMAINS = {"loss30": 104, "bursts": 106, "partition_follower": 108, "kernel_loss20": 68}
+DOMAINS = {"loss30": 104, "bursts": 106, "partition_follower": 108, "radio_64k": 110,
+           "kernel_loss20": 68}
 
 
 def main():
