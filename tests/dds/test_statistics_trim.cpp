@@ -24,7 +24,8 @@
 namespace convoy::dds {
 namespace {
 
-constexpr int kDomainTrim = 150;  // ctest runs tests in parallel: a domain of its own
+constexpr int kDomainTrim = 150;  // ctest runs tests in parallel: a domain each
+constexpr int kDomainAnnounce = 148;
 
 std::vector<std::uint8_t> rtps_header() {
   std::vector<std::uint8_t> d = {'R', 'T', 'P', 'S', 2, 3, 1, 15};
@@ -210,7 +211,7 @@ std::pair<int, int> record_announcements(const std::string& profile, bool trim) 
   q.wire_protocol().builtin.discovery_config.use_SIMPLE_EndpointDiscoveryProtocol = true;
   g_datagrams = 0;
   g_with_statistics = 0;
-  auto* p = f->create_participant(kDomainTrim, q);
+  auto* p = f->create_participant(kDomainAnnounce, q);
   EXPECT_NE(p, nullptr);
   for (int i = 0; i < 300 && g_datagrams.load() < 3; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
