@@ -27,11 +27,12 @@ convoy_warnings(convoy_maneuvers)
 add_library(convoy_runner runner/src/convoy_run.cpp runner/src/decisions_csv.cpp)
 target_include_directories(convoy_runner PUBLIC runner/include)
 target_link_libraries(convoy_runner PUBLIC convoy_agent convoy_mission convoy_metrics convoy_hull
-                                           convoy_fleet PRIVATE fmt::fmt)
+                                           convoy_fleet convoy_network PRIVATE fmt::fmt)
 convoy_warnings(convoy_runner)
 
 add_executable(convoy_bench tools/convoy_bench.cpp)
-target_link_libraries(convoy_bench PRIVATE convoy_runner convoy_run_report convoy_mission CLI11::CLI11
+target_link_libraries(convoy_bench PRIVATE convoy_runner convoy_run_report convoy_mission
+                                           convoy_network_scenario CLI11::CLI11
                                            nlohmann_json::nlohmann_json)
 convoy_warnings(convoy_bench)
 

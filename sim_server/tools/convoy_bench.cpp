@@ -20,6 +20,7 @@
 #include "convoy/common/data_files.h"
 #include "convoy/metrics/run_report.h"
 #include "convoy/mission/mission_loader.h"
+#include "convoy/network/scenario_loader.h"
 #include "convoy/runner/convoy_run.h"
 #include "convoy/runner/decisions_csv.h"
 
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
   std::string out_dir;
   std::vector<std::string> commands;
   std::vector<std::string> kills;
+  std::string scenario_path;
   app.add_option("--mission", mission_path, "mission file (protobuf text format)")
       ->capture_default_str();
   app.add_option("--policy", policy, "baseline, pd, pd_psc or all")
@@ -70,6 +72,9 @@ int main(int argc, char** argv) {
   app.add_option("--kill", kills,
                  "VEHICLE@T: that vehicle's autonomy dies at sim second T (zero thrust, silent); "
                  "repeatable");
+  app.add_option("--scenario", scenario_path,
+                 "network scenario (missions/network/*.pbtxt) applied to the in-memory bus; "
+                 "prints how long the convoy took to come back after each cut");
   app.add_flag("--json", json, "print one JSON object on stdout instead of tables");
   app.add_option("--out", out_dir,
                  "directory for CSV time series (tracks, range errors, every vehicle's "
@@ -118,6 +123,7 @@ int main(int argc, char** argv) {
     for (const std::string& k : kills) {
       options.failures.push_back(convoy::runner::parse_scheduled_failure(k, "--kill"));
     }
+    if (!scenario_path.empty()) options.network = convoy::network::load_scenario(scenario_path);
     options.run_full_duration = !options.commands.empty();
     if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
     options.record_decisions = !out_dir.empty();
@@ -143,10 +149,26 @@ int main(int argc, char** argv) {
         };
       }
       const RunResult r = convoy::runner::run_convoy(mission, options);
+      nlohmann::json rejoins = nlohmann::json::array();
+      for (const convoy::runner::Rejoin& j : r.rejoins) {
+        rejoins.push_back({{"heal_s", j.heal_s},
+                           {"back_after_s", j.back_after_s ? nlohmann::json(*j.back_after_s)
+                                                           : nlohmann::json(nullptr)}});
+      }
       if (json) {
-        runs.push_back(convoy::metrics::run_to_json(r));
+        nlohmann::json run = convoy::metrics::run_to_json(r);
+        if (options.network) run["rejoins"] = rejoins;
+        runs.push_back(std::move(run));
       } else {
         convoy::metrics::print_run_table(r);
+        for (const convoy::runner::Rejoin& j : r.rejoins) {
+          if (j.back_after_s) {
+            std::printf("heal at %.1f s: convoy back in range %.1f s later\n", j.heal_s,
+                        *j.back_after_s);
+          } else {
+            std::printf("heal at %.1f s: convoy never back in range\n", j.heal_s);
+          }
+        }
       }
       if (!out_dir.empty()) {
         convoy::metrics::write_run_csv(out_dir, r);

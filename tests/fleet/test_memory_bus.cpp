@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -239,6 +240,40 @@ TEST(MemoryBus, RejectsADropFractionOfOne) {
   CommsParams p;
   p.drop_fraction = 1.0;
   EXPECT_THROW(MemoryBus(p, 1), ConfigError);
+}
+
+// The link model sees each message on each link by name and decides its fate there: dropped
+// (counted), delayed (on top of the comms latency) or delivered twice.
+TEST(MemoryBus, LinkModelDropsDelaysAndDuplicatesPerLink) {
+  CommsParams params;
+  params.latency_s = 0.5;
+  MemoryBus bus(params, 1);
+  FleetPort& a = bus.connect("a");
+  FleetPort& b = bus.connect("b");
+  FleetPort& c = bus.connect("c");
+  std::vector<std::string> seen;
+  bus.set_link_model(
+      [&seen](const std::string& from, const std::string& to, std::size_t bytes, double now_s) {
+        seen.push_back(from + ">" + to);
+        EXPECT_GT(bytes, 0u);
+        LinkFate fate;
+        fate.deliver_s = now_s;
+        if (to == "b") fate.copies = 0;        // a cut link
+        if (to == "c") fate.deliver_s += 1.0;  // one that delays
+        if (from == "b") fate.copies = 2;      // one that duplicates
+        return fate;
+      });
+  bus.advance_to(2.0);
+  a.publish(tp(1));
+  b.publish(tp(2));
+  EXPECT_EQ(seen, (std::vector<std::string>{"a>b", "a>c", "b>a", "b>c"}));
+  EXPECT_EQ(bus.counters().link_dropped, 1u);
+  bus.advance_to(2.5);  // the comms latency only: b's two copies reach a
+  EXPECT_EQ(seqs(a.take_inbox()), (std::vector<std::uint64_t>{2, 2}));
+  EXPECT_TRUE(c.take_inbox().empty());
+  bus.advance_to(3.5);  // latency + the link's delay
+  EXPECT_EQ(seqs(c.take_inbox()), (std::vector<std::uint64_t>{1, 2, 2}));
+  EXPECT_TRUE(b.take_inbox().empty());
 }
 
 }  // namespace

@@ -42,6 +42,18 @@ grep -q '^110.00,eve,follower,[a-z]*,1,' "$tmp/cmd_dir/decisions_pd.csv" || fail
 grep -q '^110.00,cal,leader,leading,0,' "$tmp/cmd_dir/decisions_pd.csv" || fail "cal halted at 110 s"
 grep -q '^140.00,eve,follower,[a-z]*,0,' "$tmp/cmd_dir/decisions_pd.csv" || fail "eve still halted at 140 s"
 
+# --scenario: a network scenario on the in-memory bus; the rejoin after each heal is printed
+# and in the JSON.
+"$bench" --mission "$src/missions/stress_circuit.pbtxt" --policy pd_psc --laps 1 \
+  --scenario "$src/missions/network/partition_follower.pbtxt" > "$tmp/part.txt" \
+  2> "$tmp/part_err" || fail "--scenario run failed: $(cat "$tmp/part_err")"
+grep -q '^heal at 230.0 s: convoy back in range [0-9.]* s later$' "$tmp/part.txt" \
+  || fail "no rejoin line: $(grep heal "$tmp/part.txt")"
+"$bench" --mission "$src/missions/stress_circuit.pbtxt" --policy pd_psc --laps 1 --json \
+  --scenario "$src/missions/network/partition_follower.pbtxt" > "$tmp/part.json"
+/usr/bin/python3 -c 'import json,sys; j=json.load(open(sys.argv[1]))["runs"][0]["rejoins"]; assert len(j) == 1 and j[0]["heal_s"] == 230.0' "$tmp/part.json" \
+  || fail "rejoins not in the JSON"
+
 expect_error() {  # expect_error PATTERN ARGS...: non-zero exit, one stderr line matching
   local pattern="$1"; shift
   if "$bench" "$@" > "$tmp/out" 2> "$tmp/err"; then fail "exit 0 for: $*"; fi
@@ -56,5 +68,7 @@ expect_error "--loss" --loss 2
 expect_error "missing.pbtxt: cannot open" --mission "$tmp/missing.pbtxt"
 printf 'vehicle { name: "a" }\nvehicle { name: "b" x_m: 5 }\ncircuit_points: "0,0:10,0"\nlaps: 0\n' > "$tmp/bad.pbtxt"
 expect_error "bad.pbtxt:4: laps = 0" --mission "$tmp/bad.pbtxt"
+printf 'name: "x"\nphase { at_s: -1 }\n' > "$tmp/bad_net.pbtxt"
+expect_error "bad_net.pbtxt:2" --scenario "$tmp/bad_net.pbtxt"
 expect_error "--waypoints" --mission "$src/missions/stress_circuit.pbtxt" --waypoints "1,2:x,3"
 echo "convoy_bench CLI: ok"

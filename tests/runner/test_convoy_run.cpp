@@ -11,6 +11,7 @@
 #include "convoy/common/data_files.h"
 #include "convoy/common/validation.h"
 #include "convoy/mission/mission_loader.h"
+#include "convoy/network/scenario_loader.h"
 
 namespace convoy::runner {
 namespace {
@@ -340,6 +341,39 @@ TEST(ConvoyRun, AFollowerGetsPastItsDeadTargetAndClosesUpOnTheOneAhead) {
     EXPECT_EQ(r.metrics.collisions, 0);
     EXPECT_GE(min_separation_m(r, kill_s), 1.2);
   }
+}
+
+// A network scenario on the in-memory bus: a partition cuts every message to and from the
+// cut-off host for its phase (the bus counts them), the convoy comes back after the heal, and
+// the runner says how long that took. The figures are floors over what the runs give now
+// (2026-12-18: a middle vehicle 38 s, the leader 143.5 s over one lap): a regression check;
+// the 30 s the network sweep asks for is not met yet (docs/network.md).
+TEST(ConvoyRun, PartitionScenariosCutTheLinksAndTheConvoyComesBack) {
+  struct Case {
+    const char* file;
+    double back_within_s;
+  };
+  for (const Case& c : {Case{"missions/network/partition_follower.pbtxt", 60.0},
+                        Case{"missions/network/partition_leader.pbtxt", 180.0}}) {
+    SCOPED_TRACE(c.file);
+    RunOptions o;
+    o.network = network::load_scenario(find_data_file(c.file));
+    const RunResult r = run_convoy(stress_circuit(900.0), o);
+    EXPECT_GT(r.bus.link_dropped, 1000u);
+    EXPECT_EQ(r.metrics.collisions, 0);
+    ASSERT_EQ(r.rejoins.size(), 1u);
+    EXPECT_DOUBLE_EQ(r.rejoins[0].heal_s, 230.0);
+    ASSERT_TRUE(r.rejoins[0].back_after_s.has_value());
+    EXPECT_LE(*r.rejoins[0].back_after_s, c.back_within_s);
+    EXPECT_EQ(r.chain.size(), 5u);
+  }
+}
+
+// Without a network scenario nothing is cut and no rejoin is reported.
+TEST(ConvoyRun, NoScenarioNoLinkDropsNoRejoins) {
+  const RunResult r = run_convoy(stress_circuit(300.0), RunOptions{});
+  EXPECT_EQ(r.bus.link_dropped, 0u);
+  EXPECT_TRUE(r.rejoins.empty());
 }
 
 // Crowded starts of six to eight vehicles on the stress circuit that used to collide while the

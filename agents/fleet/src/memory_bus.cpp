@@ -21,6 +21,7 @@ class MemoryBus::Port : public FleetPort {
     return position_ ? position_() : std::nullopt;
   }
   std::vector<FleetMessage>& inbox() { return inbox_; }
+  const std::string& name() const { return name_; }
 
  private:
   MemoryBus& bus_;
@@ -66,7 +67,21 @@ void MemoryBus::send(std::size_t from, const FleetMessage& message) {
       ++kind.dropped;
       continue;
     }
-    in_flight_.push_back(InFlight{now_s_ + params_.latency_s, order_++, to, message});
+    if (!link_model_) {
+      in_flight_.push_back(InFlight{now_s_ + params_.latency_s, order_++, to, message});
+      continue;
+    }
+    const LinkFate fate = link_model_(ports_[from]->name(), ports_[to]->name(),
+                                      estimated_wire_bytes(message), now_s_);
+    if (fate.copies <= 0) {
+      ++counters_.link_dropped;
+      ++kind.link_dropped;
+      continue;
+    }
+    const double deliver_s = std::max(fate.deliver_s, now_s_) + params_.latency_s;
+    for (int copy = 0; copy < fate.copies; ++copy) {
+      in_flight_.push_back(InFlight{deliver_s, order_++, to, message});
+    }
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <map>
 #include <memory>
 
 #include "convoy/agent/agent.h"
@@ -13,6 +14,7 @@
 #include "convoy/common/seeded_rng.h"
 #include "convoy/common/validation.h"
 #include "convoy/hull/hull_fleet.h"
+#include "convoy/network/impairment.h"
 
 namespace convoy::runner {
 
@@ -72,6 +74,62 @@ ScheduledFailure parse_scheduled_failure(const std::string& text, const std::str
 
 namespace {
 
+// The bus endpoint that plays the ground station.
+constexpr const char* kGsEndpoint = "gs";
+
+// One leader, every other vehicle a convoying follower within its in-range tolerance.
+bool convoy_together(const std::vector<std::unique_ptr<agent::Agent>>& agents,
+                     const std::vector<double>& tolerance_m) {
+  int leaders = 0;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const agent::AgentSnapshot& sn = agents[i]->snapshot();
+    if (sn.role == agent::Role::kLeader) {
+      ++leaders;
+    } else if (sn.activity != fleet::Activity::kConvoying ||
+               std::abs(sn.follow.range_error_m) > tolerance_m[i]) {
+      return false;
+    }
+  }
+  return leaders == 1;
+}
+
+// For every heal of a phase with a cut rule (each repeat of it), the rejoin time.
+std::vector<Rejoin> rejoin_times(const network::Scenario& scenario,
+                                 const std::vector<std::pair<double, bool>>& together,
+                                 double end_s) {
+  std::vector<double> heals;
+  for (const network::Phase& phase : scenario.phases) {
+    const bool cuts = std::any_of(phase.rules.begin(), phase.rules.end(),
+                                  [](const network::LinkRule& r) { return r.cut; });
+    if (!cuts || phase.duration_s <= 0.0) continue;
+    for (double start = phase.start_s; start < end_s; start += phase.period_s) {
+      if (phase.until_s > 0.0 && start >= phase.until_s) break;
+      if (start + phase.duration_s < end_s) heals.push_back(start + phase.duration_s);
+      if (phase.period_s <= 0.0) break;
+    }
+  }
+  std::sort(heals.begin(), heals.end());
+  std::vector<Rejoin> out;
+  for (const double heal_s : heals) {
+    Rejoin r;
+    r.heal_s = heal_s;
+    std::optional<double> since;
+    for (const auto& [t, ok] : together) {
+      if (t < heal_s) continue;
+      if (!ok) {
+        since.reset();
+      } else if (!since) {
+        since = t;
+      } else if (t - *since >= kRejoinHoldS) {
+        r.back_after_s = *since - heal_s;
+        break;
+      }
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
 void record_decisions(double t_s, const std::vector<std::unique_ptr<agent::Agent>>& agents,
                       std::vector<DecisionSample>& out) {
   for (const auto& a : agents) {
@@ -83,6 +141,7 @@ void record_decisions(double t_s, const std::vector<std::unique_ptr<agent::Agent
     d.activity = sn.activity;
     d.halted = sn.halted;
     d.target = sn.target;
+    d.follower = sn.follower;
     d.rank = sn.rank;
     d.follow_valid = sn.role == agent::Role::kFollower && sn.follow.valid;
     if (d.follow_valid) {
@@ -124,7 +183,33 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
     ports.push_back(&port);
     agents.push_back(std::make_unique<agent::Agent>(mission::agent_params_for(m, v.name), port));
   }
-  fleet::FleetPort& gs = bus.connect("gs");
+  fleet::FleetPort& gs = bus.connect(kGsEndpoint);
+  // One impairment per endpoint: it judges what the endpoint receives and shapes what it sends.
+  std::map<std::string, std::unique_ptr<network::Impairment>> impairments;
+  if (options.network) {
+    for (const auto& v : m.vehicles) {
+      impairments[v.name] = std::make_unique<network::Impairment>(*options.network, v.name);
+    }
+    impairments[kGsEndpoint] =
+        std::make_unique<network::Impairment>(*options.network, network::kGroundStationHost);
+    bus.set_link_model([&impairments](const std::string& from, const std::string& to,
+                                      std::size_t bytes, double now_s) {
+      const auto host = [](const std::string& endpoint) {
+        return endpoint == kGsEndpoint ? std::string(network::kGroundStationHost) : endpoint;
+      };
+      fleet::LinkFate fate;
+      const std::optional<double> leaves_s = impairments.at(from)->on_send(now_s, now_s, bytes);
+      if (!leaves_s) {
+        fate.copies = 0;
+        return fate;
+      }
+      const network::ReceiveVerdict v =
+          impairments.at(to)->on_receive(host(from), now_s, *leaves_s, bytes);
+      fate.copies = v.fate == network::ReceiveVerdict::Fate::kDelivered ? v.copies : 0;
+      fate.deliver_s = v.deliver_s;
+      return fate;
+    });
+  }
 
   fleet::Task task;
   task.task_id = 1;
@@ -161,6 +246,13 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
     auto& at = dies_at_s[static_cast<std::size_t>(it - m.vehicles.begin())];
     at = std::min(at, f.at_s);
   }
+
+  // Whether the convoy was together at each sample (for the rejoin times).
+  std::vector<double> in_range_tolerance_m;
+  for (const auto& v : m.vehicles) {
+    in_range_tolerance_m.push_back(mission::agent_params_for(m, v.name).in_range_tolerance_m);
+  }
+  std::vector<std::pair<double, bool>> together;
 
   double task_sent_s = -1.0;
   double route_done_s = -1.0;
@@ -205,6 +297,7 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
         tracks[i].samples.push_back({t, s.x_m, s.y_m, k.heading_deg, k.speed_over_ground_mps});
       }
       if (options.record_decisions) record_decisions(t, agents, decisions);
+      if (options.network) together.emplace_back(t, convoy_together(agents, in_range_tolerance_m));
     }
     // The mission ends with the leader's route.
     if (route_done_s >= 0.0 && !options.run_full_duration) break;
@@ -254,6 +347,7 @@ RunResult run_convoy(const mission::MissionConfig& mission_in, const RunOptions&
     r.metrics.collision_events = std::move(sep.collision_events);
   }
   r.decisions = std::move(decisions);
+  if (options.network) r.rejoins = rejoin_times(*options.network, together, r.sim_seconds);
   r.bus = bus.counters();
   r.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -4,7 +4,8 @@
 // with probability drop_fraction unless sender and recipient are within critical_range_m, and
 // delivered latency_s after it was sent. Delivery order is (delivery time, send order), so a
 // run is deterministic for a given seed. Endpoints without a position (a shore station) are
-// never range-limited.
+// never range-limited. A link model (set_link_model) may further drop, delay or duplicate what
+// passes those rules, per link (a network scenario's partitions and impairments).
 
 #include <cstdint>
 #include <functional>
@@ -28,8 +29,20 @@ struct BusCounters {
   std::uint64_t delivered = 0;  ///< per-recipient deliveries
   std::uint64_t dropped = 0;    ///< per-recipient random drops
   std::uint64_t out_of_range = 0;
+  std::uint64_t link_dropped = 0;    ///< per-recipient drops by the link model
   std::uint64_t bytes_estimate = 0;  ///< rough wire size of delivered messages
 };
+
+/// What the link model does to one message on one link: `copies` deliveries (0: dropped) at
+/// deliver_s (sim s, not before it was sent).
+struct LinkFate {
+  int copies = 1;
+  double deliver_s = 0.0;
+};
+/// The link model: the message's fate on the link `from` -> `to` (endpoint names as
+/// connected), of about `bytes` on the wire, sent at now_s.
+using LinkModel = std::function<LinkFate(const std::string& from, const std::string& to,
+                                         std::size_t bytes, double now_s)>;
 
 class MemoryBus {
  public:
@@ -38,6 +51,9 @@ class MemoryBus {
 
   /// Adds an endpoint; the returned port stays valid while the bus lives.
   FleetPort& connect(const std::string& name, PositionFn position = {});
+
+  /// Applies `model` to every message that passes the comms model (after its latency).
+  void set_link_model(LinkModel model) { link_model_ = std::move(model); }
 
   /// Moves every message due by now_s into its recipients' inboxes.
   void advance_to(double now_s);
@@ -57,6 +73,7 @@ class MemoryBus {
   void send(std::size_t from, const FleetMessage& message);
 
   CommsParams params_;
+  LinkModel link_model_;
   SeededRng rng_;
   double now_s_ = 0.0;
   std::uint64_t order_ = 0;

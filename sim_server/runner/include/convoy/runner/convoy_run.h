@@ -16,6 +16,7 @@
 #include "convoy/metrics/run_result.h"
 #include "convoy/mission/mission_config.h"
 #include "convoy/mission/mission_options.h"
+#include "convoy/network/scenario.h"
 
 namespace convoy::runner {
 
@@ -47,6 +48,10 @@ struct RunOptions : mission::MissionOptions {
   std::vector<ScheduledCommand> commands;
   /// Agents that die during the run; a name not in the mission is a ConfigError.
   std::vector<ScheduledFailure> failures;
+  /// A network scenario (missions/network/) applied to the in-memory bus on top of the
+  /// mission's comms model: its rules judge each message as the DDS decorator judges a
+  /// datagram (the runner's "gs" endpoint is the ground_station host). Sim time throughout.
+  std::optional<network::Scenario> network;
   /// Run to the mission's duration even after the leader finished its route (to watch a
   /// return home, say).
   bool run_full_duration = false;
@@ -65,8 +70,9 @@ struct DecisionSample {
   agent::Role role = agent::Role::kIdle;
   fleet::Activity activity = fleet::Activity::kIdle;
   bool halted = false;
-  std::string target;  ///< empty unless following
-  int rank = 0;        ///< place in the convoy, 0 for the leader
+  std::string target;    ///< empty unless following
+  std::string follower;  ///< whom it forwards trajectory points to (empty: nobody)
+  int rank = 0;          ///< place in the convoy, 0 for the leader
   bool follow_valid = false;
   std::size_t queue_length = 0;
   double range_along_m = 0.0;  ///< the follower's own range estimate along its queue
@@ -84,9 +90,21 @@ struct DecisionSample {
   std::string all_stop_reason;  ///< empty unless the helm stopped the vehicle
 };
 
+/// How long the convoy took to come back together after a network scenario's phase that cut
+/// links ended (its heal).
+struct Rejoin {
+  double heal_s = 0.0;
+  /// Sim s after heal_s until one vehicle led and every other was a convoying follower in
+  /// range (by its own estimate) for kRejoinHoldS on end; nullopt: never in the run.
+  std::optional<double> back_after_s;
+};
+/// How long the convoy must stay together to count as back (as the network sweep judges it).
+inline constexpr double kRejoinHoldS = 10.0;
+
 /// A run's measurements, and what every vehicle decided when RunOptions::record_decisions.
 struct RunResult : metrics::RunResult {
   std::vector<DecisionSample> decisions;  ///< time order
+  std::vector<Rejoin> rejoins;            ///< one per heal of a cut in RunOptions::network
 };
 
 /// Runs one mission. Throws convoy::ConfigError on an invalid mission or options.
