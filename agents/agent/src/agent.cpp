@@ -233,11 +233,19 @@ void Agent::drop_from_chain(const std::string& name) {
 }
 
 void Agent::check_silent_peers(double now_s) {
+  // A follower right behind the leader that went silent while others are still heard takes
+  // the lead sooner: each second it waits, the leader (if only cut off) drives on and the
+  // convoy falls a second further behind it.
+  const bool others_heard = std::any_of(contacts_.begin(), contacts_.end(), [&](const auto& c) {
+    return c.first != convoy_pd_->target() && now_s - c.second.stamp_s <= params_.contact_silent_s;
+  });
   std::vector<std::string> silent;
   for (const auto& [name, c] : contacts_) {
-    if (now_s - c.stamp_s > params_.peer_lost_timeout_s && auction_.rank_of(name) >= 0) {
-      silent.push_back(name);
-    }
+    const bool leader_ahead = role_ == Role::kFollower && convoy_pd_->rank() == 1 &&
+                              name == convoy_pd_->target() && others_heard;
+    const double timeout_s =
+        leader_ahead ? params_.leader_lost_timeout_s : params_.peer_lost_timeout_s;
+    if (now_s - c.stamp_s > timeout_s && auction_.rank_of(name) >= 0) silent.push_back(name);
   }
   for (const std::string& name : silent) lose_peer(name);
 }
@@ -388,7 +396,10 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
       convoy_pd_->make_follower(convoy_pd_->target(), rank);
     }
   }
-  if (const auto follower = auction_.follower()) convoy_pd_->set_follower(*follower);
+  // With nobody behind it any more (all lost, or the one behind returned), the trail is held
+  // for whoever follows next, instead of going on to the last follower: a leader cut off
+  // from its convoy so gives it the trail it drove meanwhile when the two merge again.
+  convoy_pd_->set_follower(auction_.follower().value_or(std::string()));
   // Collision avoidance leaves the convoy law to space this vehicle from its target, and from
   // its follower while that one is astern and not already close (the vehicle behind keeps the
   // distance). A follower ahead of us or alongside (the convoy still forming) is avoided like

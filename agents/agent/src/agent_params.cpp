@@ -52,6 +52,7 @@ void AgentParams::validate() const {
     fail_config("agent.contact_silent_s", contact_silent_s, "must be <= agent.contact_timeout_s");
   }
   require_positive("agent.peer_lost_timeout_s", peer_lost_timeout_s);
+  require_positive("agent.leader_lost_timeout_s", leader_lost_timeout_s);
 }
 
 }  // namespace convoy::agent
