@@ -152,13 +152,31 @@ TEST(Agent, ASilentTargetIsLostAndItsFollowerFollowsTheOneAhead) {
   Agent& c = *trio.agents[2];
   ASSERT_EQ(c.auction().chain(), (std::vector<std::string>{"a", "b", "c"}));
   ASSERT_EQ(c.snapshot().target, "b");
-  trio.run(5.0, {true, false, true});  // b falls silent: not yet lost (8 s)
+  // b falls silent while c still hears a: not yet lost after 2 s, lost after
+  // target_lost_timeout_s (3 s).
+  trio.run(2.0, {true, false, true});
   EXPECT_EQ(c.snapshot().target, "b");
-  trio.run(5.0, {true, false, true});
+  EXPECT_TRUE(c.lost_peers().empty());
+  trio.run(2.0, {true, false, true});
   EXPECT_EQ(c.snapshot().target, "a");
   EXPECT_EQ(c.snapshot().rank, 1);
   EXPECT_EQ(c.lost_peers(), (std::vector<std::string>{"b"}));
   EXPECT_EQ(trio.agents[0]->snapshot().follower, "c");  // a hands its points on to c now
+}
+
+// Hearing nobody at all (most likely this vehicle is the one cut off), a follower keeps its
+// target the whole peer_lost_timeout_s: giving it up sooner would make it take the lead of a
+// convoy of one for every short dropout of its own radio.
+TEST(Agent, AFollowerThatHearsNobodyWaitsTheFullTimeoutForItsTarget) {
+  Trio trio;
+  Agent& c = *trio.agents[2];
+  trio.ports[2]->cut = true;
+  trio.run(6.0, {true, true, true});
+  EXPECT_EQ(c.snapshot().target, "b");
+  EXPECT_EQ(c.snapshot().role, Role::kFollower);
+  EXPECT_TRUE(c.lost_peers().empty());
+  trio.run(3.0, {true, true, true});  // past the 8 s: everyone lost, c stops, free
+  EXPECT_EQ(c.snapshot().role, Role::kIdle);
 }
 
 TEST(Agent, ALostSignalFromTheNetworkActsAtOnce) {
@@ -432,6 +450,20 @@ TEST(AgentParams, ReturnRadiiMustNest) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
               "agent.return.hold_radius_m = 1: must be larger than agent.return.slip_radius_m");
+  }
+}
+
+TEST(AgentParams, TargetLostTimeoutLiesBetweenSilentAndLost) {
+  for (const double bad : {0.5, 1.0, 9.0}) {
+    AgentParams p = params("abe");
+    p.target_lost_timeout_s = bad;
+    try {
+      p.validate();
+      ADD_FAILURE() << "no throw for " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("agent.target_lost_timeout_s = "), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("must be > agent.contact_silent_s"), std::string::npos);
+    }
   }
 }
 

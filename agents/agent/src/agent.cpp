@@ -233,18 +233,24 @@ void Agent::drop_from_chain(const std::string& name) {
 }
 
 void Agent::check_silent_peers(double now_s) {
-  // A follower right behind the leader that went silent while others are still heard takes
-  // the lead sooner: each second it waits, the leader (if only cut off) drives on and the
-  // convoy falls a second further behind it.
-  const bool others_heard = std::any_of(contacts_.begin(), contacts_.end(), [&](const auto& c) {
-    return c.first != convoy_pd_->target() && now_s - c.second.stamp_s <= params_.contact_silent_s;
-  });
+  // A direct neighbour in the chain (target or follower) that went silent while others are
+  // still heard (it alone is cut off, or dead) is given up sooner: each second the follower
+  // waits, the convoy ahead drives on and it, braking short of where the silent one may have
+  // stopped, falls behind. Both neighbours decide alike, so the one ahead hands its trail on
+  // to the one behind as that one starts to follow it.
+  const std::string& target = convoy_pd_->target();
+  const std::string follower = auction_.follower().value_or(std::string());
+  const auto neighbour = [&](const std::string& name) {
+    return (role_ == Role::kFollower && name == target) ||
+           (role_ != Role::kIdle && name == follower);
+  };
   std::vector<std::string> silent;
   for (const auto& [name, c] : contacts_) {
-    const bool leader_ahead = role_ == Role::kFollower && convoy_pd_->rank() == 1 &&
-                              name == convoy_pd_->target() && others_heard;
-    const double timeout_s =
-        leader_ahead ? params_.leader_lost_timeout_s : params_.peer_lost_timeout_s;
+    const bool lone =
+        neighbour(name) && std::any_of(contacts_.begin(), contacts_.end(), [&](const auto& other) {
+          return other.first != name && now_s - other.second.stamp_s <= params_.contact_silent_s;
+        });
+    const double timeout_s = lone ? params_.target_lost_timeout_s : params_.peer_lost_timeout_s;
     if (now_s - c.stamp_s > timeout_s && auction_.rank_of(name) >= 0) silent.push_back(name);
   }
   for (const std::string& name : silent) lose_peer(name);

@@ -52,7 +52,10 @@ void AgentParams::validate() const {
     fail_config("agent.contact_silent_s", contact_silent_s, "must be <= agent.contact_timeout_s");
   }
   require_positive("agent.peer_lost_timeout_s", peer_lost_timeout_s);
-  require_positive("agent.leader_lost_timeout_s", leader_lost_timeout_s);
+  if (!(target_lost_timeout_s > contact_silent_s && target_lost_timeout_s <= peer_lost_timeout_s)) {
+    fail_config("agent.target_lost_timeout_s", target_lost_timeout_s,
+                "must be > agent.contact_silent_s and <= agent.peer_lost_timeout_s");
+  }
 }
 
 }  // namespace convoy::agent

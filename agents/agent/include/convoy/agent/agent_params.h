@@ -51,9 +51,10 @@ struct AgentParams {
   /// its participant gone: it leaves the chain and its follower closes up on the one ahead.
   /// It stays an obstacle where it was last seen.
   double peer_lost_timeout_s = 8.0;
-  /// ... and the leader, by its follower, when the others are still heard (the leader alone
-  /// is cut off or dead): sooner, so that the new leader has not fallen far behind the old.
-  double leader_lost_timeout_s = 3.0;
+  /// ... and a direct neighbour in the chain (target or follower) while the others are still
+  /// heard (it alone is cut off or dead): sooner, so that its follower closes up on the one
+  /// ahead (or leads on) before it has fallen far behind. Above contact_silent_s, at most peer_lost_timeout_s.
+  double target_lost_timeout_s = 3.0;
   /// A lost vehicle may have run on at its last speed this long before it stopped (report
   /// period 0.5 s + stale-command timeout 1 s + coasting 1.3 s), and at least half as long
   /// (coasting): it is an unseen obstacle along that stretch of its heading, as is a contact
