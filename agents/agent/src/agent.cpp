@@ -222,6 +222,7 @@ void Agent::drop_from_chain(const std::string& name) {
     // route, from the leg it is on (back to the first point would turn the convoy round).
     const auto& task = won_task_;
     role_ = Role::kLeader;
+    stand_in_leader_ = true;
     waypoint_->resume(task.points, task.laps, task.speed_mps, last_position_, travelled_m_);
     convoy_pd_->make_leader(task.task_id);
     return;
@@ -258,6 +259,7 @@ void Agent::check_silent_peers(double now_s) {
 
 void Agent::apply(const auction::Assignment& won) {
   won_task_ = won.task;
+  stand_in_leader_ = false;
   travelled_m_ = 0.0;
   if (won.leader) {
     role_ = Role::kLeader;
@@ -445,6 +447,13 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
     if (silent_s > params_.contact_silent_s) push_possible_stop(it->second, now_s);
     contact_list_.push_back(it->second);
     ++it;
+  }
+  if (role_ == Role::kLeader) {
+    // A stand-in leads what is left behind a lost leader, which may be driving on (only cut
+    // off): waiting for its own stragglers would leave it further behind that one.
+    const double slowdown_mps = stand_in_leader_ ? 0.0 : convoy_pd_->wait_slowdown_mps(now_s);
+    waypoint_->set_speed_mps(
+        std::max(0.5 * won_task_.speed_mps, won_task_.speed_mps - slowdown_mps));
   }
   helm::HelmContext ctx;
   ctx.time_s = now_s;

@@ -174,6 +174,18 @@ void BhvConvoyPd::receive_neighbour_error(const fleet::NeighbourError& error) {
   neighbours_[error.vehicle] = error;
 }
 
+double BhvConvoyPd::wait_slowdown_mps(double now_s) const {
+  if (role_ != ConvoyRole::kLeader) return 0.0;
+  double lag_m = 0.0;
+  for (const auto& [name, e] : neighbours_) {
+    if (e.rank >= 1 && now_s - e.stamp_s <= params_.neighbour_timeout_s) {
+      lag_m = std::max(lag_m, e.range_error_m);
+    }
+  }
+  return std::clamp(params_.wait_gain * (lag_m - params_.wait_lag_m), 0.0,
+                    params_.wait_max_slowdown_mps);
+}
+
 std::vector<fleet::TrajectoryPoint> BhvConvoyPd::take_outgoing() {
   std::vector<fleet::TrajectoryPoint> out;
   out.swap(outgoing_);

@@ -136,6 +136,7 @@ class Agent {
   double now_s_ = 0.0;  ///< the current tick's time, for the samples it handles
   bool have_position_ = false;
   bool halted_ = false;
+  bool stand_in_leader_ = false;  ///< leads because its leader was lost (not by auction)
   std::optional<Point2> home_;
   bool at_home_ = false;
   bool approaching_ = false;               ///< within the approach radius, at the approach speed

@@ -76,6 +76,9 @@ class BhvConvoyPd : public helm::Behaviour {
   void receive_point(const fleet::TrajectoryPoint& point);
   /// A neighbour's errors (any vehicle; ignored when coupling is off or it is our own).
   void receive_neighbour_error(const fleet::NeighbourError& error);
+  /// Leader: how much slower to drive than the route's speed so that a straggler catches up
+  /// (ConvoyPdParams wait_*), from the followers' errors heard within neighbour_timeout_s.
+  double wait_slowdown_mps(double now_s) const;
 
   /// Points to send now, addressed to the follower.
   std::vector<fleet::TrajectoryPoint> take_outgoing();

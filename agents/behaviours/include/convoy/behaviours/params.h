@@ -95,6 +95,13 @@ struct ConvoyPdParams {
   /// where it will join; steering at the point, the shorter turn can be the way away from
   /// the trail's growth (a U-turn's two ways differ by a few degrees). 0 = off.
   double join_turn_lead_m = 0.0;
+  /// The leader waits for a straggler: when some follower lags its slot by more than
+  /// wait_lag_m (a vehicle rejoining after a partition, or one held up), the leader drives
+  /// wait_gain x (lag - wait_lag_m) slower, at most wait_max_slowdown_mps. At full speed a
+  /// follower closes on the convoy at only max - nominal (0.5 m/s for this hull). 0 gain: off.
+  double wait_lag_m = 8.0;
+  double wait_gain = 0.05;  ///< (m/s) per metre
+  double wait_max_slowdown_mps = 0.4;
   double priority = 200.0;
   template <class S, class V>
   static void fields(S& s, V&& v) {
@@ -126,6 +133,9 @@ struct ConvoyPdParams {
     v("course_lookahead_m", s.course_lookahead_m, in_range(0.0, 50.0));
     v("course_extension_chord_m", s.course_extension_chord_m, in_range(0.0, 50.0));
     v("join_turn_lead_m", s.join_turn_lead_m, in_range(0.0, 100.0));
+    v("wait_lag_m", s.wait_lag_m, non_negative());
+    v("wait_gain", s.wait_gain, non_negative());
+    v("wait_max_slowdown_mps", s.wait_max_slowdown_mps, in_range(0.0, 2.0));
     v("priority", s.priority, positive());
   }
   void validate(const std::string& prefix = "convoy_pd") const;

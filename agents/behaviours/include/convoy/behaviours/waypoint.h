@@ -35,6 +35,9 @@ class BhvWaypoint : public helm::Behaviour {
   void resume(const std::vector<Point2>& points, int laps, double speed_mps, Point2 at,
               double progress_m);
 
+  /// Drives on at another speed (the route and the leg stay).
+  void set_speed_mps(double speed_mps) { params_.speed_mps = speed_mps; }
+
   helm::BehaviourOutput tick(const helm::HelmContext& ctx, helm::UtilityGrid& grid) override;
   void on_run_start() override;
 
