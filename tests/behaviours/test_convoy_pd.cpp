@@ -102,6 +102,28 @@ TEST(ConvoyPdLeader, AFollowerTakingTheLeadNumbersOnFromThePointsItHad) {
   EXPECT_EQ(out.back().convoy_id, 2u);
 }
 
+// The leader's wait: wait_gain x (lag - wait_lag_m), at most wait_max_slowdown_mps, for the
+// worst of the stragglers named (fresh errors only); nothing for anyone else or a follower.
+TEST(ConvoyPdLeader, WaitsForTheWorstNamedStragglerOnly) {
+  ConvoyPdParams p;
+  p.wait_lag_m = 2.0;
+  p.wait_gain = 0.1;
+  p.wait_max_slowdown_mps = 0.6;
+  BhvConvoyPd bhv("convoy", "lead", p);
+  bhv.receive_neighbour_error({"f1", 1, 5.0, 0.0, 10.0});
+  bhv.receive_neighbour_error({"f2", 2, 20.0, 0.0, 10.0});
+  EXPECT_EQ(bhv.wait_slowdown_mps({"f1"}, 10.0), 0.0);  // not the leader yet
+  bhv.make_leader(1);
+  EXPECT_NEAR(bhv.wait_slowdown_mps({"f1"}, 10.0), 0.3, 1e-12);
+  EXPECT_NEAR(bhv.wait_slowdown_mps({"f1", "f2"}, 10.0), 0.6, 1e-12);  // capped
+  EXPECT_EQ(bhv.wait_slowdown_mps({}, 10.0), 0.0);
+  EXPECT_EQ(bhv.wait_slowdown_mps({"f9"}, 10.0), 0.0);  // never heard
+  // Older than neighbour_timeout_s: not counted.
+  EXPECT_EQ(bhv.wait_slowdown_mps({"f1", "f2"}, 10.0 + p.neighbour_timeout_s + 0.1), 0.0);
+  EXPECT_EQ(bhv.range_error_of("f2", 11.0).value_or(-1.0), 20.0);
+  EXPECT_FALSE(bhv.range_error_of("f2", 20.0).has_value());
+}
+
 TEST(ConvoyPdFollower, KeepsOnlyPointsFromItsTargetForItself) {
   BhvConvoyPd bhv("convoy", "me", ConvoyPdParams{});
   bhv.make_follower("lead", 1);

@@ -18,6 +18,8 @@ constexpr double kHoldingSpeedMps = 0.1;
 // Docking held up this long (sim s) by a holding hull: avoid it again for kDockingDetourS.
 constexpr double kDockingBlockedS = 10.0;
 constexpr double kDockingDetourS = 30.0;
+// The leader waits this long at most (sim s) for a vehicle that rejoined after a partition.
+constexpr double kRejoinWaitS = 120.0;
 // Speed at which a returning vehicle turns away from a hull close ahead.
 constexpr double kCloseTurnSpeedMps = 0.2;
 
@@ -88,6 +90,7 @@ void Agent::handle(const fleet::FleetMessage& message) {
       if (n->stamp_s <= lost->second.stamp_s) return;  // an old report still in flight
       lost_.erase(lost);
       auction_.restore_vehicle(n->vehicle);
+      rejoined_s_[n->vehicle] = now_s_;
     }
     helm::Contact& c = contacts_[n->vehicle];
     if (n->stamp_s < c.stamp_s) return;  // out of order
@@ -231,6 +234,21 @@ void Agent::drop_from_chain(const std::string& name) {
     convoy_pd_->make_follower(target, rank);
     if (target != baseline_->target()) baseline_->make_follower(target);
   }
+}
+
+double Agent::wait_for_rejoined(double now_s) {
+  std::vector<std::string> stragglers;
+  for (auto it = rejoined_s_.begin(); it != rejoined_s_.end();) {
+    const std::optional<double> r_e = convoy_pd_->range_error_of(it->first, now_s);
+    // Waited for long enough, or caught up: the convoy drives at the route's speed again.
+    if (now_s - it->second > kRejoinWaitS || (r_e && *r_e <= params_.convoy_pd.wait_lag_m)) {
+      it = rejoined_s_.erase(it);
+      continue;
+    }
+    stragglers.push_back(it->first);
+    ++it;
+  }
+  return convoy_pd_->wait_slowdown_mps(stragglers, now_s);
 }
 
 void Agent::check_silent_peers(double now_s) {
@@ -451,7 +469,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   if (role_ == Role::kLeader) {
     // A stand-in leads what is left behind a lost leader, which may be driving on (only cut
     // off): waiting for its own stragglers would leave it further behind that one.
-    const double slowdown_mps = stand_in_leader_ ? 0.0 : convoy_pd_->wait_slowdown_mps(now_s);
+    const double slowdown_mps = stand_in_leader_ ? 0.0 : wait_for_rejoined(now_s);
     waypoint_->set_speed_mps(
         std::max(0.5 * won_task_.speed_mps, won_task_.speed_mps - slowdown_mps));
   }

@@ -174,13 +174,21 @@ void BhvConvoyPd::receive_neighbour_error(const fleet::NeighbourError& error) {
   neighbours_[error.vehicle] = error;
 }
 
-double BhvConvoyPd::wait_slowdown_mps(double now_s) const {
+std::optional<double> BhvConvoyPd::range_error_of(const std::string& vehicle, double now_s) const {
+  const auto it = neighbours_.find(vehicle);
+  if (it == neighbours_.end() || it->second.rank < 1 ||
+      now_s - it->second.stamp_s > params_.neighbour_timeout_s) {
+    return std::nullopt;
+  }
+  return it->second.range_error_m;
+}
+
+double BhvConvoyPd::wait_slowdown_mps(const std::vector<std::string>& stragglers,
+                                      double now_s) const {
   if (role_ != ConvoyRole::kLeader) return 0.0;
   double lag_m = 0.0;
-  for (const auto& [name, e] : neighbours_) {
-    if (e.rank >= 1 && now_s - e.stamp_s <= params_.neighbour_timeout_s) {
-      lag_m = std::max(lag_m, e.range_error_m);
-    }
+  for (const std::string& name : stragglers) {
+    if (const auto r_e = range_error_of(name, now_s)) lag_m = std::max(lag_m, *r_e);
   }
   return std::clamp(params_.wait_gain * (lag_m - params_.wait_lag_m), 0.0,
                     params_.wait_max_slowdown_mps);

@@ -112,6 +112,9 @@ class Agent {
   /// Some contact inside the full-stop range less than 60 deg off the heading.
   bool hull_close_ahead(const NavInput& nav) const;
   void check_silent_peers(double now_s);
+  /// Leader: how much slower to drive for the vehicles heard again after they were lost
+  /// (rejoined_s_), forgetting those that caught up or were waited for long enough.
+  double wait_for_rejoined(double now_s);
   void apply(const auction::Assignment& won);
   void publish_periodic(double now_s, const NavInput& nav);
   std::string behaviour_states() const;
@@ -147,6 +150,7 @@ class Agent {
   bool status_due_ = false;                     ///< send the status on this tick
   std::map<std::string, helm::Contact> contacts_;
   std::map<std::string, helm::Contact> lost_;  ///< lost vehicles, where they were last seen
+  std::map<std::string, double> rejoined_s_;   ///< heard again after lost: when
   std::vector<helm::Contact> contact_list_;
   double last_node_report_s_ = -1e9;
   double last_status_s_ = -1e9;

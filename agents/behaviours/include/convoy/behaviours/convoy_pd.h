@@ -76,9 +76,11 @@ class BhvConvoyPd : public helm::Behaviour {
   void receive_point(const fleet::TrajectoryPoint& point);
   /// A neighbour's errors (any vehicle; ignored when coupling is off or it is our own).
   void receive_neighbour_error(const fleet::NeighbourError& error);
-  /// Leader: how much slower to drive than the route's speed so that a straggler catches up
-  /// (ConvoyPdParams wait_*), from the followers' errors heard within neighbour_timeout_s.
-  double wait_slowdown_mps(double now_s) const;
+  /// A follower's range error as it last reported it, if within neighbour_timeout_s.
+  std::optional<double> range_error_of(const std::string& vehicle, double now_s) const;
+  /// Leader: how much slower to drive than the route's speed so that the worst of
+  /// `stragglers` catches up (ConvoyPdParams wait_*), from their reported range errors.
+  double wait_slowdown_mps(const std::vector<std::string>& stragglers, double now_s) const;
 
   /// Points to send now, addressed to the follower.
   std::vector<fleet::TrajectoryPoint> take_outgoing();

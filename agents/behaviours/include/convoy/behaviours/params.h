@@ -95,13 +95,15 @@ struct ConvoyPdParams {
   /// where it will join; steering at the point, the shorter turn can be the way away from
   /// the trail's growth (a U-turn's two ways differ by a few degrees). 0 = off.
   double join_turn_lead_m = 0.0;
-  /// The leader waits for a straggler: when some follower lags its slot by more than
-  /// wait_lag_m (a vehicle rejoining after a partition, or one held up), the leader drives
-  /// wait_gain x (lag - wait_lag_m) slower, at most wait_max_slowdown_mps. At full speed a
-  /// follower closes on the convoy at only max - nominal (0.5 m/s for this hull). 0 gain: off.
-  double wait_lag_m = 8.0;
-  double wait_gain = 0.05;  ///< (m/s) per metre
-  double wait_max_slowdown_mps = 0.4;
+  /// The leader waits for a vehicle rejoining its convoy after a partition: while such a
+  /// follower lags its slot by more than wait_lag_m, the leader drives wait_gain x (lag -
+  /// wait_lag_m) slower, at most wait_max_slowdown_mps. At full speed a follower closes on
+  /// the convoy at only max - nominal (0.5 m/s for this hull). 0 gain: off. (Who rejoined is
+  /// the agent's to say; a convoy that never split drives at the route's speed, as the
+  /// paper's leader does.)
+  double wait_lag_m = 2.0;
+  double wait_gain = 0.1;  ///< (m/s) per metre
+  double wait_max_slowdown_mps = 0.6;
   double priority = 200.0;
   template <class S, class V>
   static void fields(S& s, V&& v) {
