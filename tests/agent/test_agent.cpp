@@ -92,7 +92,8 @@ class SignallingPort : public fleet::FleetPort {
  public:
   explicit SignallingPort(fleet::FleetPort& inner) : inner_(inner) {}
   void publish(const fleet::FleetMessage& m) override {
-    if (!cut) inner_.publish(m);
+    if (cut || (mute_reports && std::holds_alternative<fleet::NodeReport>(m))) return;
+    inner_.publish(m);
   }
   std::vector<fleet::FleetMessage> take_inbox() override {
     std::vector<fleet::FleetMessage> in = inner_.take_inbox();
@@ -105,7 +106,8 @@ class SignallingPort : public fleet::FleetPort {
     return out;
   }
   std::vector<std::string> lost;
-  bool cut = false;  ///< cut off the radio: hears nothing, is heard by nobody
+  bool cut = false;           ///< cut off the radio: hears nothing, is heard by nobody
+  bool mute_reports = false;  ///< its node reports are lost, its other messages are not
 
  private:
   fleet::FleetPort& inner_;
@@ -177,6 +179,17 @@ TEST(Agent, AFollowerThatHearsNobodyWaitsTheFullTimeoutForItsTarget) {
   EXPECT_TRUE(c.lost_peers().empty());
   trio.run(3.0, {true, true, true});  // past the 8 s: everyone lost, c stops, free
   EXPECT_EQ(c.snapshot().role, Role::kIdle);
+}
+
+// A lossy radio can drop a vehicle's node reports for seconds while its other messages (trail
+// points, errors, statuses) get through: it is alive, and not declared lost.
+TEST(Agent, AnyMessageFromATargetShowsItIsAlive) {
+  Trio trio;
+  Agent& c = *trio.agents[2];
+  trio.ports[1]->mute_reports = true;
+  trio.run(12.0, {true, true, true});
+  EXPECT_EQ(c.snapshot().target, "b");
+  EXPECT_TRUE(c.lost_peers().empty());
 }
 
 TEST(Agent, ALostSignalFromTheNetworkActsAtOnce) {

@@ -26,6 +26,20 @@ constexpr double kCloseTurnSpeedMps = 0.2;
 // Of two convoys' leaders, whether `a` leads the one behind: b is ahead of a (less than
 // 90 deg off a's heading) and a not ahead of b. Abreast or head-on, the later name. Both
 // leaders, and both convoys' tails, come to the same answer.
+// The vehicle a message comes from, for the kinds that name one.
+const std::string* sender_of(const fleet::FleetMessage& message) {
+  struct Visitor {
+    const std::string* operator()(const fleet::TrajectoryPoint& m) const { return &m.sender; }
+    const std::string* operator()(const fleet::NeighbourError& m) const { return &m.vehicle; }
+    const std::string* operator()(const fleet::NodeReport& m) const { return &m.vehicle; }
+    const std::string* operator()(const fleet::Bid& m) const { return &m.bidder; }
+    const std::string* operator()(const fleet::ConvoyStatus& m) const { return &m.vehicle; }
+    const std::string* operator()(const fleet::Task&) const { return nullptr; }
+    const std::string* operator()(const fleet::GroundCommand&) const { return nullptr; }
+  };
+  return std::visit(Visitor{}, message);
+}
+
 bool convoy_behind(const helm::Contact& a, const helm::Contact& b) {
   const auto ahead = [](const helm::Contact& from, const helm::Contact& to) {
     return std::abs(wrap_deg_180(bearing_deg(to.x_m - from.x_m, to.y_m - from.y_m) -
@@ -77,6 +91,7 @@ Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
 
 void Agent::handle(const fleet::FleetMessage& message) {
   if (!fleet::sanitize(message, rejected_)) return;
+  if (const std::string* from = sender_of(message)) heard_s_[*from] = now_s_;
   if (const auto* p = std::get_if<fleet::TrajectoryPoint>(&message)) {
     convoy_pd_->receive_point(*p);
   } else if (const auto* e = std::get_if<fleet::NeighbourError>(&message)) {
@@ -263,14 +278,21 @@ void Agent::check_silent_peers(double now_s) {
     return (role_ == Role::kFollower && name == target) ||
            (role_ != Role::kIdle && name == follower);
   };
+  // Silent: nothing at all heard from it (any message counts, not only its node reports: on
+  // a lossy radio six reports in a row go missing now and then).
+  const auto silent_s = [&](const std::string& name, const helm::Contact& c) {
+    const auto heard = heard_s_.find(name);
+    return now_s - std::max(c.stamp_s, heard == heard_s_.end() ? c.stamp_s : heard->second);
+  };
   std::vector<std::string> silent;
   for (const auto& [name, c] : contacts_) {
     const bool lone =
         neighbour(name) && std::any_of(contacts_.begin(), contacts_.end(), [&](const auto& other) {
-          return other.first != name && now_s - other.second.stamp_s <= params_.contact_silent_s;
+          return other.first != name &&
+                 silent_s(other.first, other.second) <= params_.contact_silent_s;
         });
     const double timeout_s = lone ? params_.target_lost_timeout_s : params_.peer_lost_timeout_s;
-    if (now_s - c.stamp_s > timeout_s && auction_.rank_of(name) >= 0) silent.push_back(name);
+    if (silent_s(name, c) > timeout_s && auction_.rank_of(name) >= 0) silent.push_back(name);
   }
   for (const std::string& name : silent) lose_peer(name);
 }

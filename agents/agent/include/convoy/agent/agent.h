@@ -11,8 +11,13 @@
 //
 // Partitions: a follower whose leader is lost while it hears nobody at all is the one cut off,
 // most likely: it stops, free, where the others expect a lost vehicle, and joins again by
-// auction when it hears a convoy. A leader that hears the leader of another convoy ahead of
-// it merges its convoy behind that one's tail (AuctionEngine::merge_behind).
+// auction when it hears a convoy. A direct neighbour (target or follower) silent while others
+// are still heard is lost after target_lost_timeout_s rather than peer_lost_timeout_s, so the
+// one behind closes up (or leads on) before it falls far behind. A vehicle with nobody left
+// behind it holds its trail for the next follower. A leader that hears the leader of another
+// convoy ahead of it merges its convoy behind that one's tail (AuctionEngine::merge_behind);
+// a leader (not a stand-in for a lost one) drives slower while a vehicle heard again after it
+// was lost lags its slot (ConvoyPdParams wait_*), for at most 120 s.
 //
 // Ground commands: each applies to one named vehicle or to all, and is applied once per
 // command id (re-sent copies are ignored, so a late copy of an old halt cannot undo a resume).
@@ -151,6 +156,7 @@ class Agent {
   std::map<std::string, helm::Contact> contacts_;
   std::map<std::string, helm::Contact> lost_;  ///< lost vehicles, where they were last seen
   std::map<std::string, double> rejoined_s_;   ///< heard again after lost: when
+  std::map<std::string, double> heard_s_;      ///< when anything was last heard from each
   std::vector<helm::Contact> contact_list_;
   double last_node_report_s_ = -1e9;
   double last_status_s_ = -1e9;
