@@ -192,6 +192,22 @@ TEST(Agent, AnyMessageFromATargetShowsItIsAlive) {
   EXPECT_TRUE(c.lost_peers().empty());
 }
 
+// After an outage of every link, the short timeout starts when others are heard again: the
+// target that is heard a moment later than the rest is not given up for the outage.
+TEST(Agent, AfterAnOutageEveryoneHasTheShortTimeoutToBeHeardAgain) {
+  Trio trio;
+  Agent& c = *trio.agents[2];
+  trio.ports[1]->cut = true;
+  trio.ports[2]->cut = true;  // c hears nobody for 5 s
+  trio.run(5.0, {true, true, true});
+  trio.ports[2]->cut = false;  // c hears a again; b stays silent
+  trio.run(1.5, {true, true, true});
+  EXPECT_EQ(c.snapshot().target, "b");
+  EXPECT_TRUE(c.lost_peers().empty());
+  trio.run(2.5, {true, true, true});  // 3 s and more since a was heard again: b is given up
+  EXPECT_EQ(c.snapshot().target, "a");
+}
+
 TEST(Agent, ALostSignalFromTheNetworkActsAtOnce) {
   Trio trio;
   trio.ports[2]->lost.push_back("b");

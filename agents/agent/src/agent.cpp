@@ -284,6 +284,14 @@ void Agent::check_silent_peers(double now_s) {
     const auto heard = heard_s_.find(name);
     return now_s - std::max(c.stamp_s, heard == heard_s_.end() ? c.stamp_s : heard->second);
   };
+  // Hearing nobody (a burst on every link, or this vehicle's own radio), nobody is singled
+  // out: the short timeout counts only from when others were heard again, so that after an
+  // outage everyone has that long to be heard before one is given up alone.
+  if (std::none_of(contacts_.begin(), contacts_.end(), [&](const auto& c) {
+        return silent_s(c.first, c.second) <= params_.contact_silent_s;
+      })) {
+    deaf_s_ = now_s;
+  }
   std::vector<std::string> silent;
   for (const auto& [name, c] : contacts_) {
     const bool lone =
@@ -291,8 +299,10 @@ void Agent::check_silent_peers(double now_s) {
           return other.first != name &&
                  silent_s(other.first, other.second) <= params_.contact_silent_s;
         });
-    const double timeout_s = lone ? params_.target_lost_timeout_s : params_.peer_lost_timeout_s;
-    if (silent_s(name, c) > timeout_s && auction_.rank_of(name) >= 0) silent.push_back(name);
+    const bool lost =
+        lone ? std::min(silent_s(name, c), now_s - deaf_s_) > params_.target_lost_timeout_s
+             : silent_s(name, c) > params_.peer_lost_timeout_s;
+    if (lost && auction_.rank_of(name) >= 0) silent.push_back(name);
   }
   for (const std::string& name : silent) lose_peer(name);
 }

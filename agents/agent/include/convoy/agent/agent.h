@@ -157,6 +157,7 @@ class Agent {
   std::map<std::string, helm::Contact> lost_;  ///< lost vehicles, where they were last seen
   std::map<std::string, double> rejoined_s_;   ///< heard again after lost: when
   std::map<std::string, double> heard_s_;      ///< when anything was last heard from each
+  double deaf_s_ = -1e9;                       ///< the last tick at which nobody was heard
   std::vector<helm::Contact> contact_list_;
   double last_node_report_s_ = -1e9;
   double last_status_s_ = -1e9;
