@@ -17,7 +17,7 @@ target_compile_definitions(test_scenario_loader PRIVATE CONVOY_SOURCE_DIR="${CMA
 # Whole-system cells of the sweep with floors (scripts/network_sweep runs the whole matrix).
 # Release suite only: under the sanitizers the decorator is covered by test_network_emulation,
 # and four more one-lap runs at half warp would not fit CI's time.
-foreach(cell loss30 bursts partition_follower radio_64k kernel_loss20)
+foreach(cell loss30 bursts partition_follower partition_leader radio_64k kernel_loss20)
   add_test(NAME network_${cell}
            COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_network_cells.py ${cell}
                    --out ${CMAKE_BINARY_DIR}/test-out/network_${cell})

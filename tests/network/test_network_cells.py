@@ -8,6 +8,8 @@ the ground station's log, never from the agents' own in-range flags:
   bursts              in-process: every link cut 2 s in every 10 s from t = 60 s
   partition_follower  in-process: deb (k = 2) cut off for 30 s at t = 200 s: it stops, and
                       rejoins at the tail when the convoy hears it again
+  partition_leader    in-process: cal (the leader) cut off for 30 s at t = 200 s: eve leads
+                      the rest on, and the two convoys merge behind cal after the heal
   radio_64k           in-process: every host capped at 64 kbit/s with a 500 ms queue,
                       narrow_radio QoS. Discovery runs before the sim clock, so at warp 1
                       on the link as in the field (the default set never completes it);
@@ -18,7 +20,7 @@ the ground station's log, never from the agents' own in-range flags:
 
 Floors: the convoy forms, no collision (< 1 m), and PTIC(all) at least FLOOR_SHARE of
 convoy_bench's for the same mission without loss (loss30, bursts, radio_64k, kernel_loss20); after the
-partition every follower is in range at once again, for 10 s, within HEAL_FLOOR_S.
+partition every follower is in range at once again, for 10 s, within HEAL_FLOOR_S of the heal.
 Every process is stopped at the end and the test fails if any of its processes or /dev/shm
 files outlive it.
 """
@@ -34,10 +36,11 @@ import convoy_fleet  # noqa: E402
 import network_sweep  # noqa: E402
 
 FLOOR_SHARE = 0.8
-# The issue's floor is 30 s; the sweep measured 39-44 s and ctest 47 s (docs/network.md: the
-# cut-off vehicle stops where the others expect it and catches up from behind the tail at
-# 0.3-0.5 m/s more than the convoy). Before the rejoin fixes it was 60.5 s: this guards them.
-HEAL_FLOOR_S = 58.0
+# The issue's floor is 30 s. The leader's partition meets it (the sweep measured 11-18 s over
+# DDS). A middle vehicle's does not: 36-52 s (docs/network.md: the cut-off vehicle stops where
+# the others expect it and catches up from behind the tail); 60.5 s before the rejoin fixes,
+# which this floor guards.
+HEAL_FLOOR_S = {"partition_follower": 58.0, "partition_leader": 30.0}
 KERNEL_LOSS_PERCENT = 20
 FAILURES = []
 
@@ -73,9 +76,10 @@ def inprocess(name, qos_set, out, domain):
     judge(row, lossless)
     if cell["cut"] is not None and not row.get("error"):
         back = row.get("back_in_range_s")
-        check(back is not None and back <= HEAL_FLOOR_S,
+        floor_s = HEAL_FLOOR_S[name]
+        check(back is not None and back <= floor_s,
               "every follower in range at once again %s s after the heal (floor %.0f s)"
-              % ("never" if back is None else "%.0f" % back, HEAL_FLOOR_S))
+              % ("never" if back is None else "%.0f" % back, floor_s))
 
 
 def kernel_loss20(out, domain):
@@ -105,11 +109,12 @@ CELLS = {
     "loss30": lambda out, d: inprocess("loss_30", "lossy_radio", out, d),
     "bursts": lambda out, d: inprocess("bursts_2s", "lossy_radio", out, d),
     "partition_follower": lambda out, d: inprocess("partition_follower", "lossy_radio", out, d),
+    "partition_leader": lambda out, d: inprocess("partition_leader", "lossy_radio", out, d),
     "radio_64k": lambda out, d: inprocess("cap_64k", "narrow_radio", out, d),
     "kernel_loss20": kernel_loss20,
 }
 DOMAINS = {"loss30": 104, "bursts": 106, "partition_follower": 108, "radio_64k": 110,
-           "kernel_loss20": 68}
+           "partition_leader": 112, "kernel_loss20": 68}
 
 
 def main():
