@@ -23,9 +23,6 @@ constexpr double kRejoinWaitS = 120.0;
 // Speed at which a returning vehicle turns away from a hull close ahead.
 constexpr double kCloseTurnSpeedMps = 0.2;
 
-// Of two convoys' leaders, whether `a` leads the one behind: b is ahead of a (less than
-// 90 deg off a's heading) and a not ahead of b. Abreast or head-on, the later name. Both
-// leaders, and both convoys' tails, come to the same answer.
 // The vehicle a message comes from, for the kinds that name one.
 const std::string* sender_of(const fleet::FleetMessage& message) {
   struct Visitor {
@@ -40,6 +37,9 @@ const std::string* sender_of(const fleet::FleetMessage& message) {
   return std::visit(Visitor{}, message);
 }
 
+// Of two convoys' leaders, whether `a` leads the one behind: b is ahead of a (less than
+// 90 deg off a's heading) and a not ahead of b. Abreast or head-on, the later name. Both
+// leaders, and both convoys' tails, come to the same answer.
 bool convoy_behind(const helm::Contact& a, const helm::Contact& b) {
   const auto ahead = [](const helm::Contact& from, const helm::Contact& to) {
     return std::abs(wrap_deg_180(bearing_deg(to.x_m - from.x_m, to.y_m - from.y_m) -
@@ -91,7 +91,10 @@ Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
 
 void Agent::handle(const fleet::FleetMessage& message) {
   if (!fleet::sanitize(message, rejected_)) return;
-  if (const std::string* from = sender_of(message)) heard_s_[*from] = now_s_;
+  // Heard from a known contact (names from the network are kept only while they are ones).
+  if (const std::string* from = sender_of(message); from && contacts_.count(*from) != 0) {
+    heard_s_[*from] = now_s_;
+  }
   if (const auto* p = std::get_if<fleet::TrajectoryPoint>(&message)) {
     convoy_pd_->receive_point(*p);
   } else if (const auto* e = std::get_if<fleet::NeighbourError>(&message)) {
@@ -490,6 +493,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   for (auto it = contacts_.begin(); it != contacts_.end();) {
     const double silent_s = now_s - it->second.stamp_s;
     if (silent_s > params_.contact_timeout_s) {
+      heard_s_.erase(it->first);
       it = contacts_.erase(it);
       continue;
     }
