@@ -53,7 +53,8 @@ struct AgentParams {
   double peer_lost_timeout_s = 8.0;
   /// ... and a direct neighbour in the chain (target or follower) while the others are still
   /// heard (it alone is cut off or dead): sooner, so that its follower closes up on the one
-  /// ahead (or leads on) before it has fallen far behind. Above contact_silent_s, at most peer_lost_timeout_s.
+  /// ahead (or leads on) before it has fallen far behind. Above contact_silent_s, at most
+  /// peer_lost_timeout_s.
   double target_lost_timeout_s = 3.0;
   /// A lost vehicle may have run on at its last speed this long before it stopped (report
   /// period 0.5 s + stale-command timeout 1 s + coasting 1.3 s), and at least half as long
