@@ -109,6 +109,7 @@ void Agent::handle(const fleet::FleetMessage& message) {
       lost_.erase(lost);
       auction_.restore_vehicle(n->vehicle);
       rejoined_s_[n->vehicle] = now_s_;
+      lost_waits_.erase(n->vehicle);
     }
     helm::Contact& c = contacts_[n->vehicle];
     if (n->stamp_s < c.stamp_s) return;  // out of order
@@ -219,6 +220,12 @@ void Agent::lose_peer(const std::string& name) {
     contacts_.erase(it);
   }
   lost_[name] = wreck;  // keeps its last speed: how far it may have run on (see tick)
+  // Leading, with others still heard: it may be cut off alone, stopped, and back soon.
+  if (role_ == Role::kLeader && !stand_in_leader_ && in_chain && deaf_s_ < now_s_) {
+    for (auto& [other, wait] : lost_waits_) wait.alone = false;  // a group went
+    const bool alone = lost_waits_.empty();
+    lost_waits_[name] = LostWait{now_s_, alone};
+  }
   drop_from_chain(name);
 }
 
@@ -254,19 +261,36 @@ void Agent::drop_from_chain(const std::string& name) {
   }
 }
 
-double Agent::wait_for_rejoined(double now_s) {
-  std::vector<std::string> stragglers;
+double Agent::wait_slowdown_mps(double now_s) {
+  const behaviours::ConvoyPdParams& p = params_.convoy_pd;
   for (auto it = rejoined_s_.begin(); it != rejoined_s_.end();) {
-    const std::optional<double> r_e = convoy_pd_->range_error_of(it->first, now_s);
-    // Waited for long enough, or caught up: the convoy drives at the route's speed again.
-    if (now_s - it->second > kRejoinWaitS || (r_e && *r_e <= params_.convoy_pd.wait_lag_m)) {
-      it = rejoined_s_.erase(it);
-      continue;
-    }
-    stragglers.push_back(it->first);
-    ++it;
+    it = now_s - it->second > kRejoinWaitS ? rejoined_s_.erase(it) : std::next(it);
   }
-  return convoy_pd_->wait_slowdown_mps(stragglers, now_s);
+  for (auto it = lost_waits_.begin(); it != lost_waits_.end();) {
+    it = now_s - it->second.since_s > p.wait_lost_s ? lost_waits_.erase(it) : std::next(it);
+  }
+  double slowdown_mps = 0.0;
+  if (!rejoined_s_.empty()) {
+    // The convoy re-forms: wait for whoever lags most, the rejoined vehicles or one that fell
+    // behind going round where a cut-off vehicle stopped. Over once every rejoined vehicle
+    // is known to be close and no other lags.
+    const std::vector<std::string>& chain = auction_.chain();
+    slowdown_mps = convoy_pd_->wait_slowdown_mps(chain, now_s);
+    const auto close = [&](const std::string& name, bool if_unknown) {
+      const std::optional<double> r_e = convoy_pd_->range_error_of(name, now_s);
+      return r_e ? *r_e <= p.wait_lag_m : if_unknown;
+    };
+    if (std::all_of(rejoined_s_.begin(), rejoined_s_.end(),
+                    [&](const auto& r) { return close(r.first, false); }) &&
+        std::all_of(chain.begin(), chain.end(),
+                    [&](const std::string& name) { return close(name, true); })) {
+      rejoined_s_.clear();
+    }
+  }
+  if (lost_waits_.size() == 1 && lost_waits_.begin()->second.alone) {
+    slowdown_mps = std::max(slowdown_mps, p.wait_lost_slowdown_mps);
+  }
+  return slowdown_mps;
 }
 
 void Agent::check_silent_peers(double now_s) {
@@ -505,9 +529,12 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   if (role_ == Role::kLeader) {
     // A stand-in leads what is left behind a lost leader, which may be driving on (only cut
     // off): waiting for its own stragglers would leave it further behind that one.
-    const double slowdown_mps = stand_in_leader_ ? 0.0 : wait_for_rejoined(now_s);
+    const double slowdown_mps = stand_in_leader_ ? 0.0 : wait_slowdown_mps(now_s);
+    const double route_mps = won_task_.speed_mps;
     waypoint_->set_speed_mps(
-        std::max(0.5 * won_task_.speed_mps, won_task_.speed_mps - slowdown_mps));
+        slowdown_mps <= 0.0 ? route_mps
+                            : std::min(route_mps, std::max(params_.convoy_pd.wait_min_speed_mps,
+                                                           route_mps - slowdown_mps)));
   }
   helm::HelmContext ctx;
   ctx.time_s = now_s;

@@ -16,8 +16,9 @@
 // one behind closes up (or leads on) before it falls far behind. A vehicle with nobody left
 // behind it holds its trail for the next follower. A leader that hears the leader of another
 // convoy ahead of it merges its convoy behind that one's tail (AuctionEngine::merge_behind);
-// a leader (not a stand-in for a lost one) drives slower while a vehicle heard again after it
-// was lost lags its slot (ConvoyPdParams wait_*), for at most 120 s.
+// a leader (not a stand-in for a lost one) drives slower while one vehicle lost alone may come
+// back, and, once vehicles lost are heard again, while any follower lags its slot
+// (ConvoyPdParams wait_*; the latter for at most 120 s).
 //
 // Ground commands: each applies to one named vehicle or to all, and is applied once per
 // command id (re-sent copies are ignored, so a late copy of an old halt cannot undo a resume).
@@ -117,9 +118,10 @@ class Agent {
   /// Some contact inside the full-stop range less than 60 deg off the heading.
   bool hull_close_ahead(const NavInput& nav) const;
   void check_silent_peers(double now_s);
-  /// Leader: how much slower to drive for the vehicles heard again after they were lost
-  /// (rejoined_s_), forgetting those that caught up or were waited for long enough.
-  double wait_for_rejoined(double now_s);
+  /// Leader: how much slower to drive while a vehicle lost alone may come back (lost_waits_)
+  /// and while the convoy re-forms after vehicles were heard again (rejoined_s_); forgets
+  /// the waits that are over.
+  double wait_slowdown_mps(double now_s);
   void apply(const auction::Assignment& won);
   void publish_periodic(double now_s, const NavInput& nav);
   std::string behaviour_states() const;
@@ -156,8 +158,13 @@ class Agent {
   std::map<std::string, helm::Contact> contacts_;
   std::map<std::string, helm::Contact> lost_;  ///< lost vehicles, where they were last seen
   std::map<std::string, double> rejoined_s_;   ///< heard again after lost: when
-  std::map<std::string, double> heard_s_;      ///< when anything was last heard from each
-  double deaf_s_ = -1e9;                       ///< the last tick at which nobody was heard
+  struct LostWait {
+    double since_s;  ///< when it was lost
+    bool alone;      ///< no other was lost meanwhile
+  };
+  std::map<std::string, LostWait> lost_waits_;  ///< lost from our chain while leading
+  std::map<std::string, double> heard_s_;       ///< when anything was last heard from each
+  double deaf_s_ = -1e9;                        ///< the last tick at which nobody was heard
   std::vector<helm::Contact> contact_list_;
   double last_node_report_s_ = -1e9;
   double last_status_s_ = -1e9;

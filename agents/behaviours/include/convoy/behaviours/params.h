@@ -104,6 +104,14 @@ struct ConvoyPdParams {
   double wait_lag_m = 2.0;
   double wait_gain = 0.1;  ///< (m/s) per metre
   double wait_max_slowdown_mps = 0.6;
+  /// A vehicle lost from the convoy on its own (the rest still heard; a follower that hears
+  /// nobody stops where it is) may only be cut off: the leader drives wait_lost_slowdown_mps
+  /// slower for wait_lost_s from the loss, or until it is heard again, so that the convoy is
+  /// not far off when it is. Not for a group lost at once (it may be driving on behind as a
+  /// convoy of its own, which cannot see us) nor when the leader itself heard nobody.
+  double wait_lost_slowdown_mps = 0.9;
+  double wait_lost_s = 60.0;
+  double wait_min_speed_mps = 0.3;  ///< the leader never waits slower than this
   double priority = 200.0;
   template <class S, class V>
   static void fields(S& s, V&& v) {
@@ -138,6 +146,9 @@ struct ConvoyPdParams {
     v("wait_lag_m", s.wait_lag_m, non_negative());
     v("wait_gain", s.wait_gain, non_negative());
     v("wait_max_slowdown_mps", s.wait_max_slowdown_mps, in_range(0.0, 2.0));
+    v("wait_lost_slowdown_mps", s.wait_lost_slowdown_mps, in_range(0.0, 2.0));
+    v("wait_lost_s", s.wait_lost_s, in_range(0.0, 600.0));
+    v("wait_min_speed_mps", s.wait_min_speed_mps, in_range(0.05, 2.0));
     v("priority", s.priority, positive());
   }
   void validate(const std::string& prefix = "convoy_pd") const;
