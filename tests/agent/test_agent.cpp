@@ -309,6 +309,45 @@ TEST(Agent, AMiddleVehicleCutOffRejoinsAtTheTailWithinSecondsOfTheHeal) {
   }
 }
 
+// One vehicle lost alone while the rest are heard may only be cut off (it stops where it is):
+// the leader drives slower, so that the convoy is not far off when it comes back, for
+// wait_lost_s at most.
+TEST(Agent, TheLeaderDrivesSlowerWhileAVehicleLostAloneMayComeBack) {
+  Trio trio;
+  Agent& a = *trio.agents[0];
+  const behaviours::ConvoyPdParams& p = AgentParams{}.convoy_pd;
+  const double route_mps = a.snapshot().decision.speed_mps;
+  ASSERT_GT(route_mps - p.wait_lost_slowdown_mps, 0.0);
+  trio.ports[1]->cut = true;
+  trio.run(5.0, {true, true, true});  // a's follower b lost after 3 s
+  ASSERT_EQ(a.lost_peers(), (std::vector<std::string>{"b"}));
+  const double slow_mps = std::max(p.wait_min_speed_mps, route_mps - p.wait_lost_slowdown_mps);
+  EXPECT_NEAR(a.snapshot().decision.speed_mps, slow_mps, 0.051);
+  trio.run(p.wait_lost_s, {true, true, true});  // waited long enough: b is not coming back
+  EXPECT_NEAR(a.snapshot().decision.speed_mps, route_mps, 0.051);
+}
+
+// Two lost at once may be a convoy of their own driving on behind, which cannot see ours; a
+// leader that hears nobody is the one cut off, with its convoy driving on behind it. Slowing
+// down would only bring them onto it blind.
+TEST(Agent, TheLeaderDoesNotSlowForAGroupLostOrWhenItIsTheOneCutOff) {
+  for (const bool leader_cut : {false, true}) {
+    SCOPED_TRACE(leader_cut ? "a cut off" : "b and c cut off");
+    Trio trio;
+    Agent& a = *trio.agents[0];
+    const double route_mps = a.snapshot().decision.speed_mps;
+    if (leader_cut) {
+      trio.ports[0]->cut = true;
+    } else {
+      trio.ports[1]->cut = true;
+      trio.ports[2]->cut = true;
+    }
+    trio.run(10.0, {true, true, true});
+    ASSERT_EQ(a.lost_peers(), (std::vector<std::string>{"b", "c"}));
+    EXPECT_NEAR(a.snapshot().decision.speed_mps, route_mps, 0.051);
+  }
+}
+
 TEST(Agent, StatusCountsThePeersItHears) {
   Trio trio;
   fleet::FleetPort& gs = trio.bus.connect("watcher");

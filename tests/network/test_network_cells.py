@@ -36,10 +36,11 @@ import convoy_fleet  # noqa: E402
 import network_sweep  # noqa: E402
 
 FLOOR_SHARE = 0.8
-# The floor is 30 s. The leader's partition meets it (the sweep measured 11-18 s over
-# DDS). A middle vehicle's does not: 36-52 s (docs/network.md: the cut-off vehicle stops where
-# the others expect it and catches up from behind the tail); 60.5 s before the rejoin fixes,
-# which this floor guards.
+# The floor is 30 s. The leader's partition meets it (11-12 s over DDS). A middle
+# vehicle's meets it with the default set (19-30 s) but not in every run with lossy_radio, the
+# set these cells use: 24-44 s (docs/network.md, "Waiting for a vehicle cut off alone"); it was
+# 36-52 s before the leader waited for it and 60.5 s before the rejoin fixes, which this
+# floor guards.
 HEAL_FLOOR_S = {"partition_follower": 58.0, "partition_leader": 30.0}
 KERNEL_LOSS_PERCENT = 20
 FAILURES = []

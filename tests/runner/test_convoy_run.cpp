@@ -346,16 +346,17 @@ TEST(ConvoyRun, AFollowerGetsPastItsDeadTargetAndClosesUpOnTheOneAhead) {
 // A network scenario on the in-memory bus: a partition cuts every message to and from the
 // cut-off host for its phase (the bus counts them), the convoy comes back after the heal, and
 // the runner says how long that took. The figures are floors over what the runs give now
-// (2026-12-18, one lap: a middle vehicle 34.5 s, the leader 10.5 s, the 2/3 split 43.5 s; 38,
-// 143.5 and 132.5 s before the partition fixes of that day): a regression check.
+// (2026-12-20, one lap: a middle vehicle 32 s, the leader 10.5 s, the 2/3 split 49.5 s; 38,
+// 143.5 and 132.5 s before the partition fixes of 2026-12-18): a regression check. The
+// partition's start time moves them by tens of seconds (docs/network.md).
 TEST(ConvoyRun, PartitionScenariosCutTheLinksAndTheConvoyComesBack) {
   struct Case {
     const char* file;
     double back_within_s;
   };
-  for (const Case& c : {Case{"missions/network/partition_follower.pbtxt", 40.0},
+  for (const Case& c : {Case{"missions/network/partition_follower.pbtxt", 36.0},
                         Case{"missions/network/partition_leader.pbtxt", 25.0},
-                        Case{"missions/network/split_2_3.pbtxt", 50.0}}) {
+                        Case{"missions/network/split_2_3.pbtxt", 55.0}}) {
     SCOPED_TRACE(c.file);
     RunOptions o;
     o.network = network::load_scenario(find_data_file(c.file));
