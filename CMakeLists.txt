@@ -46,6 +46,7 @@ find_package(benchmark REQUIRED)
 find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Ask CMake for its code model (targets, sources, link dependencies) at generate time: the
 # architecture test reads it to check that dependency arrows go one way.
@@ -73,7 +74,7 @@ add_subdirectory(tests)
 # (missions, QoS profiles, the plot and demo scripts) in P/share/convoy-dds, found relative to
 # the executable (convoy/common/data_files.h), so the tree runs with no source checkout.
 include(GNUInstallDirs)
-install(TARGETS convoy_bench convoy_agent_main sim_server convoy_gs hull_report
+install(TARGETS convoy_bench convoy_sweep_main convoy_agent_main sim_server convoy_gs hull_report
                 point_latency_bench network_scenario RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(CONVOY_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/convoy-dds)
 install(DIRECTORY missions qos DESTINATION ${CONVOY_SHARE_DIR})

@@ -28,7 +28,8 @@ target_link_libraries(convoy_idl PUBLIC fastrtps fastcdr)
 
 set(CONVOY_PROTO_FILES ${CMAKE_CURRENT_SOURCE_DIR}/convoy_log.proto
                        ${CMAKE_CURRENT_SOURCE_DIR}/mission.proto
-                       ${CMAKE_CURRENT_SOURCE_DIR}/network_scenario.proto)
+                       ${CMAKE_CURRENT_SOURCE_DIR}/network_scenario.proto
+                       ${CMAKE_CURRENT_SOURCE_DIR}/sweep.proto)
 add_library(convoy_proto)
 target_include_directories(convoy_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(convoy_proto PUBLIC protobuf::libprotobuf)

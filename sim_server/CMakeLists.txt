@@ -36,6 +36,20 @@ target_link_libraries(convoy_bench PRIVATE convoy_runner convoy_run_report convo
                                            nlohmann_json::nlohmann_json)
 convoy_warnings(convoy_bench)
 
+# Sweeps: a matrix of runner cells on several threads, summarised per policy.
+add_library(convoy_sweep sweep/src/sweep_matrix.cpp sweep/src/sweep_loader.cpp
+                         sweep/src/sweep_summary.cpp sweep/src/sweep_report.cpp
+                         sweep/src/sweep_run.cpp)
+target_include_directories(convoy_sweep PUBLIC sweep/include)
+target_link_libraries(convoy_sweep PUBLIC convoy_runner convoy_mission nlohmann_json::nlohmann_json
+                                   PRIVATE convoy_proto convoy_text_proto fmt::fmt Threads::Threads)
+convoy_warnings(convoy_sweep)
+
+add_executable(convoy_sweep_main tools/convoy_sweep.cpp)
+set_target_properties(convoy_sweep_main PROPERTIES OUTPUT_NAME convoy_sweep)
+target_link_libraries(convoy_sweep_main PRIVATE convoy_sweep CLI11::CLI11 fmt::fmt)
+convoy_warnings(convoy_sweep_main)
+
 add_executable(sim_server tools/sim_server.cpp)
 target_link_libraries(sim_server PRIVATE convoy_dds convoy_hull convoy_mission CLI11::CLI11)
 convoy_warnings(sim_server)

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   int laps = 0;
   long long seed = -1;
   double loss = -1.0, latency = -1.0, wind = -1.0;
-  bool json = false, progress = false, schema = false;
+  bool json = false, progress = false, schema = false, random_starts = false;
   std::string out_dir;
   std::vector<std::string> commands;
   std::vector<std::string> kills;
@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
   app.add_option("--latency-s", latency, "fleet message latency, sim seconds")
       ->check(CLI::Range(0.0, 60.0));
   app.add_option("--wind-mps", wind, "mean wind speed (gusting)")->check(CLI::Range(0.0, 30.0));
+  app.add_flag("--random-starts", random_starts,
+               "place every vehicle afresh from the seed in a start cluster sized for the fleet "
+               "(as convoy_sweep does)");
   app.add_option("--command", commands,
                  "ground command KIND@T[:VEHICLE] (halt, resume, return at sim second T, to one "
                  "vehicle or all); repeatable. The run then lasts the mission's duration");
@@ -117,6 +120,7 @@ int main(int argc, char** argv) {
     if (loss >= 0.0) options.loss = loss;
     if (latency >= 0.0) options.latency_s = latency;
     if (wind >= 0.0) options.wind_mps = wind;
+    options.random_starts = random_starts;
     for (const std::string& c : commands) {
       options.commands.push_back(convoy::runner::parse_scheduled_command(c, "--command"));
     }

@@ -71,41 +71,6 @@ bool has_component_prefix(std::string_view key, std::string_view prefix) {
   return key.size() == prefix.size() || key[prefix.size()] == '.' || key[prefix.size()] == '[';
 }
 
-// Line (1-based) of every field present in the file, by field path: "laps", "gains.kp1",
-// "vehicle[1].name", and "vehicle" for the first element of a repeated field.
-void record_lines(const Message& message, const TextFormat::ParseInfoTree& tree,
-                  const std::string& prefix, std::map<std::string, int>& lines) {
-  const google::protobuf::Reflection* reflection = message.GetReflection();
-  std::vector<const FieldDescriptor*> fields;
-  reflection->ListFields(message, &fields);
-  for (const FieldDescriptor* field : fields) {
-    const std::string path = prefix + field->name();
-    const bool is_message = field->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE;
-    if (field->is_repeated()) {
-      for (int i = 0; i < reflection->FieldSize(message, field); ++i) {
-        const std::string element = path + "[" + std::to_string(i) + "]";
-        const int line = tree.GetLocation(field, i).line;
-        if (line >= 0) {
-          lines.emplace(path, line + 1);
-          lines[element] = line + 1;
-        }
-        const TextFormat::ParseInfoTree* nested = tree.GetTreeForNested(field, i);
-        if (is_message && nested != nullptr) {
-          record_lines(reflection->GetRepeatedMessage(message, field, i), *nested, element + ".",
-                       lines);
-        }
-      }
-    } else {
-      const int line = tree.GetLocation(field, -1).line;
-      if (line >= 0) lines[path] = line + 1;
-      const TextFormat::ParseInfoTree* nested = tree.GetTreeForNested(field, -1);
-      if (is_message && nested != nullptr) {
-        record_lines(reflection->GetMessage(message, field), *nested, path + ".", lines);
-      }
-    }
-  }
-}
-
 // One MissionConfig parameter, bound to a config being filled: sets it from a field of the
 // parsed file, or shows its value (the schema's default).
 struct Param {
@@ -326,7 +291,7 @@ class MissionReader {
  public:
   MissionReader(std::string source, const pb::Mission& file, const TextFormat::ParseInfoTree& tree)
       : source_(std::move(source)), file_(file) {
-    record_lines(file_, tree, "", lines_);
+    lines_ = field_lines(file_, tree);
   }
 
   MissionConfig read() const {

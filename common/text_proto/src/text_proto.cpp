@@ -4,12 +4,48 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <system_error>
+#include <vector>
 
 namespace convoy {
 
 namespace {
+
+void record_lines(const google::protobuf::Message& message,
+                  const google::protobuf::TextFormat::ParseInfoTree& tree,
+                  const std::string& prefix, std::map<std::string, int>& lines) {
+  const google::protobuf::Reflection* reflection = message.GetReflection();
+  std::vector<const google::protobuf::FieldDescriptor*> fields;
+  reflection->ListFields(message, &fields);
+  for (const google::protobuf::FieldDescriptor* field : fields) {
+    const std::string path = prefix + field->name();
+    const bool is_message = field->cpp_type() == google::protobuf::FieldDescriptor::CPPTYPE_MESSAGE;
+    if (field->is_repeated()) {
+      for (int i = 0; i < reflection->FieldSize(message, field); ++i) {
+        const std::string element = path + "[" + std::to_string(i) + "]";
+        const int line = tree.GetLocation(field, i).line;
+        if (line >= 0) {
+          lines.emplace(path, line + 1);
+          lines[element] = line + 1;
+        }
+        const google::protobuf::TextFormat::ParseInfoTree* nested = tree.GetTreeForNested(field, i);
+        if (is_message && nested != nullptr) {
+          record_lines(reflection->GetRepeatedMessage(message, field, i), *nested, element + ".",
+                       lines);
+        }
+      }
+    } else {
+      const int line = tree.GetLocation(field, -1).line;
+      if (line >= 0) lines[path] = line + 1;
+      const google::protobuf::TextFormat::ParseInfoTree* nested = tree.GetTreeForNested(field, -1);
+      if (is_message && nested != nullptr) {
+        record_lines(reflection->GetMessage(message, field), *nested, path + ".", lines);
+      }
+    }
+  }
+}
 
 // Keeps the first error of the text parser, with its 1-based line and column.
 class FirstErrorCollector final : public google::protobuf::io::ErrorCollector {
@@ -68,6 +104,13 @@ void parse_text_proto(const std::string& text, const std::string& source,
   parser.RecordErrorsTo(&errors);
   if (tree != nullptr) parser.WriteLocationsTo(tree);
   if (!parser.ParseFromString(text, &message)) throw TextProtoError(source + errors.error());
+}
+
+std::map<std::string, int> field_lines(const google::protobuf::Message& message,
+                                       const google::protobuf::TextFormat::ParseInfoTree& tree) {
+  std::map<std::string, int> lines;
+  record_lines(message, tree, "", lines);
+  return lines;
 }
 
 }  // namespace convoy

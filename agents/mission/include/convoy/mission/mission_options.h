@@ -23,11 +23,17 @@ struct MissionOptions {
   std::optional<double> loss;       ///< comms drop fraction
   std::optional<double> latency_s;  ///< comms latency
   std::optional<double> wind_mps;   ///< mean wind speed (gust std = 0.14 x mean when set)
+  /// Place every vehicle afresh in a start cluster drawn from the run's seed (see
+  /// apply_options), instead of at the mission's starts: a sweep's random starts.
+  bool random_starts = false;
 };
 
 /// The mission with the options applied (what a run actually uses); validated. Vehicles beyond
 /// the mission's are named v06, v07, ... and placed in the start area's box (grown by 10 m), at
 /// least 5 m from every other, with random headings: deterministic for the mission's seed.
+/// With random_starts, every vehicle (the mission's names first, then v06, ...) is drawn that
+/// way instead, in a box about the mission's start area scaled so that each vehicle has as much
+/// room as the mission's own start gives one (side x sqrt(N / mission's N) when N is larger).
 /// Throws convoy::ConfigError.
 MissionConfig apply_options(const MissionConfig& mission, const MissionOptions& options);
 

@@ -3,6 +3,7 @@
 // name the file, the line and the column. Its own library (convoy_text_proto): it needs
 // protobuf, which the rest of common does not.
 
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -24,5 +25,10 @@ std::string read_text_file(const std::string& path);
 void parse_text_proto(const std::string& text, const std::string& source,
                       google::protobuf::Message& message,
                       google::protobuf::TextFormat::ParseInfoTree* tree);
+
+/// The line (1-based) of every field present in a parsed file, by field path: "laps",
+/// "gains.kp1", "vehicle[1].name", and "vehicle" for the first element of a repeated field.
+std::map<std::string, int> field_lines(const google::protobuf::Message& message,
+                                       const google::protobuf::TextFormat::ParseInfoTree& tree);
 
 }  // namespace convoy
