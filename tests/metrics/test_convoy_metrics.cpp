@@ -271,6 +271,33 @@ TEST(ConvoyMetrics, DrivingBackBesideTheLeadInIsNotReversingAlongIt) {
             10.0);
 }
 
+TEST(ConvoyMetrics, AFollowerThatJoinsFarAlongTheTrailIsReFoundWhereItIs) {
+  // The leader drives east along y = 0 for 100 m, north 30 m, then west along y = 30. The
+  // follower waits 5 m north of the start until the leader is back at x = 0 on the return
+  // leg, then cuts north onto it and drives 7 m of arc behind. Its window, around the start
+  // of the lead-in, never reaches the return leg 200 m of arc on.
+  const auto leader_at = [](double s) {
+    if (s <= 100.0) return TrackSample{0.0, s, 0.0, 90.0, 1.0};
+    if (s <= 130.0) return TrackSample{0.0, 100.0, s - 100.0, 0.0, 1.0};
+    return TrackSample{0.0, 100.0 - (s - 130.0), 30.0, 270.0, 1.0};
+  };
+  const int n = 330;
+  const VehicleTrack leader = make_track("lead", n, 1.0, [&](int i) { return leader_at(i); });
+  const VehicleTrack follower = make_track("f1", n, 1.0, [&](int i) {
+    if (i < 230) return TrackSample{0.0, 0.0, 5.0, 0.0, 0.0};
+    if (i < 237) return TrackSample{0.0, 0.0, 5.0 + (i - 230) * 25.0 / 7.0, 0.0, 3.6};
+    return leader_at(i - 7.0);
+  });
+  const ConvoyMetrics m = compute_convoy_metrics({leader, follower}, {});
+  for (int i = 237; i < n; ++i) {
+    ASSERT_NEAR(m.series[0][i].range_error_m, 0.0, 1e-9) << "sample " << i;
+    ASSERT_TRUE(m.series[0][i].in_range) << "sample " << i;
+  }
+  // Within max_cross_track_m of the window's stretch it is not re-found: the same follower
+  // 5 m off the lead-in keeps the lead-in's arc while it waits.
+  EXPECT_NEAR(m.series[0][100].range_error_m, 100.0 - 7.0, 1e-9);
+}
+
 TEST(ConvoyMetrics, FollowerFarOffTheTrailIsNotInRange) {
   // Both sit at the right arc; follower 1 is 20 m abeam of the trail, follower 2 5 m.
   const std::vector<VehicleTrack> convoy = {east_track("lead", 40, [](int i) { return i; }),

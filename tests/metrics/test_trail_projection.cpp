@@ -138,6 +138,27 @@ TEST(LeaderTrail, OverlappingLapsKeepTheCurrentLap) {
   EXPECT_DOUBLE_EQ(lap2.arc_m, 45.0);
 }
 
+TEST(LeaderTrail, WithinPicksTheCloseStretchNearestTheArcAsked) {
+  // East along y = 0 to x = 20, north to y = 4, back west along y = 4: two legs 4 m apart.
+  LeaderTrail trail(0.0, 0.0, 90.0, 1.0);
+  for (int x = 1; x <= 20; ++x) trail.extend(x, 0.0, 1.0);
+  for (int y = 1; y <= 4; ++y) trail.extend(20.0, y, 1.0);
+  for (int x = 19; x >= 0; --x) trail.extend(x, 4.0, 1.0);
+  // (5, 2) is 2 m from both legs: arc 5 on the first, 24 + 15 = 39 on the second.
+  const auto first = trail.project_within(5.0, 2.0, 3.0, 0.0, std::nullopt);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_DOUBLE_EQ(first->arc_m, 5.0);
+  const auto second = trail.project_within(5.0, 2.0, 3.0, 40.0, std::nullopt);
+  ASSERT_TRUE(second.has_value());
+  EXPECT_DOUBLE_EQ(second->arc_m, 39.0);
+  // Heading west: the second leg even when the arc asked is nearer the first.
+  const auto west = trail.project_within(5.0, 2.0, 3.0, 0.0, 270.0);
+  ASSERT_TRUE(west.has_value());
+  EXPECT_DOUBLE_EQ(west->arc_m, 39.0);
+  // Nothing within 1 m.
+  EXPECT_FALSE(trail.project_within(5.0, 2.0, 1.0, 0.0, std::nullopt).has_value());
+}
+
 TEST(LeaderTrail, NearSearchMatchesABruteForceScanOfTheWindow) {
   // A seeded random walk that turns hard and crosses itself; every step is committed.
   SeededRng rng(7);

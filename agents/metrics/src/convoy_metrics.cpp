@@ -220,8 +220,13 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
     if (i > 0) trail.extend(lead.x_m, lead.y_m, lead.speed_mps);
     arc_m[order.front()] = trail.end_arc_m();
 
+    // In convoy order, so that a follower's target is placed before it; unplaced ones last.
+    std::vector<std::size_t> visit(order.begin() + 1, order.end());
     for (std::size_t v = 0; v < vehicles; ++v) {
-      if (v == order.front()) continue;
+      if (std::find(order.begin(), order.end(), v) == order.end()) visit.push_back(v);
+    }
+    for (std::size_t at = 0; at < visit.size(); ++at) {
+      const std::size_t v = visit[at];
       const TrackSample& me = convoy_order[v].samples[i];
       if (fresh) {
         projection[v] = trail.project_global(me.x_m, me.y_m);
@@ -234,6 +239,16 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
                                                   ? std::optional<double>(me.heading_deg)
                                                   : std::nullopt;
         projection[v] = trail.project_near(me.x_m, me.y_m, projection[v], w, w, heading);
+        // Off the trail where the window looked, but on it elsewhere (a follower that joined
+        // a stretch far along from where it started): the place nearest its slot behind its
+        // target counts.
+        if (projection[v].cross_track_m > params.max_cross_track_m && at + 1 < order.size()) {
+          const double slot_m = arc_m[order[at]] - params.ideal_range_m;
+          if (const auto found =
+                  trail.project_within(me.x_m, me.y_m, params.max_cross_track_m, slot_m, heading)) {
+            projection[v] = *found;
+          }
+        }
       }
       arc_m[v] = projection[v].arc_m;
     }

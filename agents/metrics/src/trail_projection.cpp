@@ -179,6 +179,45 @@ TrailProjection LeaderTrail::project_near(double x_m, double y_m, const TrailPro
   return to_projection(best);
 }
 
+std::optional<TrailProjection> LeaderTrail::project_within(
+    double x_m, double y_m, double max_distance_m, double near_arc_m,
+    std::optional<double> heading_deg) const {
+  const bool gate = heading_deg.has_value() && std::isfinite(*heading_deg);
+  const double east = gate ? std::sin(deg_to_rad(*heading_deg)) : 0.0;
+  const double north = gate ? std::cos(deg_to_rad(*heading_deg)) : 0.0;
+  const double max2_m2 = max_distance_m * max_distance_m;
+  // A stretch is a run of consecutive parts (ray, segments) within the distance; each offers
+  // its closest point (and its closest point on a part that agrees with the heading).
+  std::optional<Hit> best, best_gated;  // over stretches: arc nearest near_arc_m
+  std::optional<Hit> run, run_gated;    // the current stretch: closest
+  const auto nearer_arc = [&](const Hit& h, const std::optional<Hit>& than) {
+    return !than || std::abs(arc_of(h) - near_arc_m) < std::abs(arc_of(*than) - near_arc_m);
+  };
+  const auto end_run = [&] {
+    if (run && nearer_arc(*run, best)) best = run;
+    if (run_gated && nearer_arc(*run_gated, best_gated)) best_gated = run_gated;
+    run.reset();
+    run_gated.reset();
+  };
+  const auto consider = [&](const Hit& h) {
+    if (h.distance2_m2 > max2_m2) {
+      end_run();
+      return;
+    }
+    if (!run || h.distance2_m2 < run->distance2_m2) run = h;
+    if (gate && agrees(h, east, north) &&
+        (!run_gated || h.distance2_m2 < run_gated->distance2_m2)) {
+      run_gated = h;
+    }
+  };
+  consider(hit_on_ray(x_m, y_m));
+  for (int j = 0; j + 1 < vertex_count(); ++j) consider(hit_on_segment(x_m, y_m, j));
+  end_run();
+  if (best_gated) return to_projection(*best_gated);
+  if (best) return to_projection(*best);
+  return std::nullopt;
+}
+
 double LeaderTrail::speed_at(const TrailProjection& p) const {
   if (p.segment < 0) return vertices_.front().speed_mps;
   const Vertex& a = vertices_[p.segment];

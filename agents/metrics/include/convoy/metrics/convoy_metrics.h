@@ -22,6 +22,12 @@
 // leader drove the other way is not taken to be reversing along it. U_0(s) is the leader's
 // speed when it was at arc s.
 //
+// A follower whose windowed projection is farther than max_cross_track_m from it, while some
+// other part of the trail is within that distance, is re-found there: on the part whose arc is
+// nearest its slot (its target's arc - r_d). A follower that joins the trail far along from
+// where it started (onto a stretch beside the lead-in, a lap after it) is then measured where
+// it is, not on the stretch its window was stuck on.
+//
 // Off the trail: a vehicle always gets a projection, however far it is from the trail, and r_e
 // stays the along-trail error. A follower counts as in range when |r_e| <= in_range_tolerance_m
 // and its distance from the trail is <= max_cross_track_m, so one abeam of its slot is not.

@@ -58,6 +58,17 @@ class LeaderTrail {
                                double behind_m, double ahead_m,
                                std::optional<double> heading_deg = std::nullopt) const;
 
+  /// Where the trail comes within max_distance_m of the position, in stretches (runs of
+  /// consecutive segments that close, the ray included): the closest point of the stretch
+  /// whose closest point's arc is nearest near_arc_m. With a (finite) heading_deg, only
+  /// segments within 90 deg of it count when any stretch has one. nullopt when no part of
+  /// the trail is that close. Scans the whole trail: for re-finding a vehicle that the window
+  /// of project_near() lost (one that joined the trail far from where it started, say onto a
+  /// stretch the leader drove a lap earlier beside the one it follows).
+  std::optional<TrailProjection> project_within(double x_m, double y_m, double max_distance_m,
+                                                double near_arc_m,
+                                                std::optional<double> heading_deg) const;
+
   /// The leader's speed when it was at projection p, interpolated along the segment; on the
   /// ray, the leader's first speed.
   double speed_at(const TrailProjection& p) const;
