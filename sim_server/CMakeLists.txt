@@ -42,7 +42,7 @@ add_library(convoy_sweep sweep/src/sweep_matrix.cpp sweep/src/sweep_loader.cpp
                          sweep/src/sweep_run.cpp)
 target_include_directories(convoy_sweep PUBLIC sweep/include)
 target_link_libraries(convoy_sweep PUBLIC convoy_runner convoy_mission nlohmann_json::nlohmann_json
-                                   PRIVATE convoy_proto convoy_text_proto fmt::fmt Threads::Threads)
+                                   PRIVATE convoy_run_report convoy_proto convoy_text_proto fmt::fmt Threads::Threads)
 convoy_warnings(convoy_sweep)
 
 add_executable(convoy_sweep_main tools/convoy_sweep.cpp)

@@ -16,10 +16,6 @@ using behaviours::Policy;
 
 namespace {
 
-nlohmann::json number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
-
 std::string cell(double v, bool percent) {
   if (!std::isfinite(v)) return "-";
   return percent ? fmt::format("{:.0f}%", 100.0 * v) : fmt::format("{:.2f}", v);
@@ -42,13 +38,13 @@ nlohmann::json run_to_json(const RunResult& r) {
   for (const auto& f : m.followers) {
     per_agent.push_back({{"k", f.k},
                          {"name", f.name},
-                         {"I_s", number(f.I_s)},
-                         {"I_t", number(f.I_t)},
-                         {"ptic", number(f.ptic)},
-                         {"mean_abs_range_error_m", number(f.mean_abs_range_error_m)},
-                         {"max_abs_range_error_m", number(f.max_abs_range_error_m)},
-                         {"mean_abs_speed_error_mps", number(f.mean_abs_speed_error_mps)},
-                         {"string_stability_ratio", number(f.string_stability_ratio)}});
+                         {"I_s", json_number(f.I_s)},
+                         {"I_t", json_number(f.I_t)},
+                         {"ptic", json_number(f.ptic)},
+                         {"mean_abs_range_error_m", json_number(f.mean_abs_range_error_m)},
+                         {"max_abs_range_error_m", json_number(f.max_abs_range_error_m)},
+                         {"mean_abs_speed_error_mps", json_number(f.mean_abs_speed_error_mps)},
+                         {"string_stability_ratio", json_number(f.string_stability_ratio)}});
   }
   nlohmann::json collision_events = nlohmann::json::array();
   for (const auto& e : m.collision_events) {
@@ -56,15 +52,17 @@ nlohmann::json run_to_json(const RunResult& r) {
                                 {"end_s", e.end_s},
                                 {"a", e.a},
                                 {"b", e.b},
-                                {"min_separation_m", number(e.min_separation_m)}});
+                                {"min_separation_m", json_number(e.min_separation_m)}});
   }
   return {{"policy", behaviours::to_string(r.policy)},
           {"agents", r.agents},
           {"seed", r.seed},
           {"all",
-           {{"I_s", number(m.all_I_s)}, {"I_t", number(m.all_I_t)}, {"ptic", number(m.all_ptic)}}},
+           {{"I_s", json_number(m.all_I_s)},
+            {"I_t", json_number(m.all_I_t)},
+            {"ptic", json_number(m.all_ptic)}}},
           {"per_agent", per_agent},
-          {"min_separation_m", number(m.min_separation_m)},
+          {"min_separation_m", json_number(m.min_separation_m)},
           {"collisions", m.collisions},
           {"collision_events", collision_events},
           {"convoy_formed", r.convoy_formed},
@@ -139,6 +137,10 @@ bool plot_runs(const std::filesystem::path& dir, const std::string& tool) {
     return false;
   }
   return true;
+}
+
+nlohmann::json json_number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
 }
 
 }  // namespace convoy::metrics

@@ -7,23 +7,21 @@
 
 #include <fmt/core.h>
 
+#include "convoy/metrics/run_report.h"
+
 namespace convoy::sweep {
 
 namespace {
 
-nlohmann::json number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
 nlohmann::json stats_json(const Stats& s) {
   return {{"n", s.n},
           {"non_finite", s.non_finite},
-          {"mean", number(s.mean)},
-          {"min", number(s.min)},
-          {"p5", number(s.p5)},
-          {"p50", number(s.p50)},
-          {"p95", number(s.p95)},
-          {"max", number(s.max)}};
+          {"mean", metrics::json_number(s.mean)},
+          {"min", metrics::json_number(s.min)},
+          {"p5", metrics::json_number(s.p5)},
+          {"p50", metrics::json_number(s.p50)},
+          {"p95", metrics::json_number(s.p95)},
+          {"max", metrics::json_number(s.max)}};
 }
 
 std::string seeds_text(const Matrix& m) {
@@ -110,12 +108,12 @@ nlohmann::json report_json(const Matrix& m, const std::vector<CellResult>& resul
       c["error"] = r.error;
     } else {
       c["formed"] = r.formed;
-      c["ptic_all"] = number(r.ptic_all);
-      c["I_s"] = number(r.I_s);
-      c["I_t"] = number(r.I_t);
+      c["ptic_all"] = metrics::json_number(r.ptic_all);
+      c["I_s"] = metrics::json_number(r.I_s);
+      c["I_t"] = metrics::json_number(r.I_t);
       c["collisions"] = r.collisions;
-      c["min_separation_m"] = number(r.min_separation_m);
-      c["max_string_ratio"] = number(r.max_string_ratio);
+      c["min_separation_m"] = metrics::json_number(r.min_separation_m);
+      c["max_string_ratio"] = metrics::json_number(r.max_string_ratio);
       c["wall_s"] = r.wall_s;
     }
     cells.push_back(std::move(c));

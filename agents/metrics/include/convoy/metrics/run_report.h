@@ -19,6 +19,9 @@ const char* policy_title(behaviours::Policy policy);
 /// null (JSON numbers must be finite).
 nlohmann::json run_to_json(const RunResult& run);
 
+/// v as a JSON number, or null when it is not finite (JSON has no inf or nan).
+nlohmann::json json_number(double v);
+
 /// Table I for one run, on stdout.
 void print_run_table(const RunResult& run);
 
