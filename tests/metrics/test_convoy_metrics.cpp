@@ -355,6 +355,9 @@ TEST(ConvoyMetrics, CollisionsCountOncePerEntry) {
   const ConvoyMetrics m = compute_convoy_metrics(convoy, {});
   EXPECT_EQ(m.collisions, 4);
   EXPECT_DOUBLE_EQ(m.min_separation_m, 0.4);
+  EXPECT_DOUBLE_EQ(m.min_separation_t_s, 3.0);
+  EXPECT_EQ(m.closest_a, "f1");
+  EXPECT_EQ(m.closest_b, "f2");
   ASSERT_EQ(m.collision_events.size(), 4u);
   const std::vector<std::array<double, 3>> expected = {
       {0.0, 0.0, 0.5}, {2.0, 4.0, 0.4}, {6.0, 6.0, 0.8}, {8.0, 8.0, 0.99}};
@@ -383,6 +386,9 @@ TEST(MeasureSeparation, CoversAnyTracksInAnyOrder) {
       })};
   const SeparationSummary s = measure_separation(tracks, 1.0);
   EXPECT_NEAR(s.min_separation_m, 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(s.min_separation_t_s, 2.0);
+  EXPECT_EQ(s.closest_a, "a");
+  EXPECT_EQ(s.closest_b, "b");
   ASSERT_EQ(s.collisions, 1);
   EXPECT_EQ(s.collision_events[0].a, "a");
   EXPECT_EQ(s.collision_events[0].b, "b");

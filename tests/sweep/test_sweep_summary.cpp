@@ -24,6 +24,8 @@ CellResult result(Policy p, std::uint64_t seed, double ptic, double sep, int col
   r.min_separation_m = sep;
   r.collisions = collisions;
   r.max_string_ratio = 1.0;
+  r.min_separation_t_s = 41.5;
+  r.closest_pair = "a-b";
   return r;
 }
 
@@ -91,8 +93,8 @@ TEST(SweepReport, NamesEveryPolicyAndTheWorstCellsWithTheirCommands) {
   const std::string md = report_markdown(m, results, summaries);
   EXPECT_NE(md.find("| pd_psc | 1 | 0 | 0 | 0.800 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| baseline |"), std::string::npos);
-  EXPECT_NE(md.find("`stress/n5/s1/w0/pd_psc`: PTIC(all) 0.800, I_s 0.950, min sep 1.20 m, "
-                    "collisions 1"),
+  EXPECT_NE(md.find("`stress/n5/s1/w0/pd_psc`: PTIC(all) 0.800, I_s 0.950, min sep 1.20 m (a-b "
+                    "at t = 41.5 s), collisions 1"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("--agents 5 --seed 1 --random-starts --policy pd_psc"), std::string::npos);

@@ -122,7 +122,12 @@ SeparationSummary separation_of(const std::vector<VehicleTrack>& tracks,
     for (std::size_t a = 0; a < vehicles; ++a) {
       for (std::size_t b = a + 1; b < vehicles; ++b, ++pair) {
         const double d = distance_m(tracks[a].samples[i], tracks[b].samples[i]);
-        out.min_separation_m = std::min(out.min_separation_m, d);
+        if (d < out.min_separation_m) {
+          out.min_separation_m = d;
+          out.min_separation_t_s = t_s;
+          out.closest_a = tracks[a].name;
+          out.closest_b = tracks[b].name;
+        }
         const bool colliding = d < collision_distance_m;
         if (colliding && !pair_in_collision[pair]) {
           ++out.collisions;
@@ -282,6 +287,9 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
 
   SeparationSummary sep = separation_of(convoy_order, params.collision_distance_m);
   out.min_separation_m = sep.min_separation_m;
+  out.min_separation_t_s = sep.min_separation_t_s;
+  out.closest_a = std::move(sep.closest_a);
+  out.closest_b = std::move(sep.closest_b);
   out.collisions = sep.collisions;
   out.collision_events = std::move(sep.collision_events);
 

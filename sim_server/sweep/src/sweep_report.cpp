@@ -46,9 +46,10 @@ std::string bin_label(std::size_t bin) {
 
 std::string cell_line(const Matrix& m, const CellResult& r) {
   if (!r.error.empty()) return fmt::format("`{}`: failed: {}", cell_label(m, r.cell), r.error);
-  return fmt::format("`{}`: PTIC(all) {:.3f}, I_s {:.3f}, min sep {:.2f} m, collisions {}{}",
-                     cell_label(m, r.cell), r.ptic_all, r.I_s, r.min_separation_m, r.collisions,
-                     r.formed ? "" : ", not formed");
+  return fmt::format(
+      "`{}`: PTIC(all) {:.3f}, I_s {:.3f}, min sep {:.2f} m ({} at t = {:.1f} s), collisions {}{}",
+      cell_label(m, r.cell), r.ptic_all, r.I_s, r.min_separation_m, r.closest_pair,
+      r.min_separation_t_s, r.collisions, r.formed ? "" : ", not formed");
 }
 
 }  // namespace
@@ -113,6 +114,8 @@ nlohmann::json report_json(const Matrix& m, const std::vector<CellResult>& resul
       c["I_t"] = metrics::json_number(r.I_t);
       c["collisions"] = r.collisions;
       c["min_separation_m"] = metrics::json_number(r.min_separation_m);
+      c["min_separation_t_s"] = r.min_separation_t_s;
+      c["closest_pair"] = r.closest_pair;
       c["max_string_ratio"] = metrics::json_number(r.max_string_ratio);
       c["wall_s"] = r.wall_s;
     }

@@ -29,6 +29,8 @@ CellResult run_cell(const Matrix& m, const mission::MissionConfig& base, const C
     out.I_t = r.metrics.all_I_t;
     out.collisions = r.metrics.collisions;
     out.min_separation_m = r.metrics.min_separation_m;
+    out.min_separation_t_s = r.metrics.min_separation_t_s;
+    out.closest_pair = r.metrics.closest_a + "-" + r.metrics.closest_b;
     out.max_string_ratio = 1.0;
     for (const auto& f : r.metrics.followers) {
       if (f.k >= 2) out.max_string_ratio = std::max(out.max_string_ratio, f.string_stability_ratio);

@@ -107,8 +107,10 @@ struct CollisionEvent {
 
 /// How close every pair of hulls came over a run.
 struct SeparationSummary {
-  double min_separation_m = 0.0;  ///< +inf with fewer than two tracks
-  int collisions = 0;             ///< pair entries into collision; in one at t0 counts
+  double min_separation_m = 0.0;     ///< +inf with fewer than two tracks
+  double min_separation_t_s = 0.0;   ///< when (the first sample at that distance)
+  std::string closest_a, closest_b;  ///< who, a before b in track order
+  int collisions = 0;                ///< pair entries into collision; in one at t0 counts
   std::vector<CollisionEvent> collision_events;  ///< one per counted collision, by start time
 };
 
@@ -123,8 +125,10 @@ struct ConvoyMetrics {
   std::vector<FollowerMetrics> followers;  ///< followers[k-1] is follower k
   double all_I_s = 0.0;                    ///< mean of the followers' I_s
   double all_I_t = 0.0;                    ///< mean of the followers' I_t
-  double all_ptic = 0.0;          ///< fraction of samples with every follower in range at once
-  double min_separation_m = 0.0;  ///< closest any two vehicles came, leader included
+  double all_ptic = 0.0;             ///< fraction of samples with every follower in range at once
+  double min_separation_m = 0.0;     ///< closest any two vehicles came, leader included
+  double min_separation_t_s = 0.0;   ///< when
+  std::string closest_a, closest_b;  ///< who, a before b in convoy order
   int collisions = 0;  ///< pair entries into collision; a pair already in one at t0 counts
   std::vector<CollisionEvent> collision_events;  ///< one per counted collision, by start time
   std::vector<std::vector<SeriesPoint>> series;  ///< series[k-1][i]: follower k, sample i

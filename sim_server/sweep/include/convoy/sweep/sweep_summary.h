@@ -24,7 +24,9 @@ struct CellResult {
   double I_t = 0.0;
   int collisions = 0;
   double min_separation_m = 0.0;
-  double max_string_ratio = 0.0;  ///< worst string stability ratio over k >= 2
+  double min_separation_t_s = 0.0;  ///< when, sim s
+  std::string closest_pair;         ///< "a-b"
+  double max_string_ratio = 0.0;    ///< worst string stability ratio over k >= 2
   double wall_s = 0.0;
 };
 
