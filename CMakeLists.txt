@@ -74,8 +74,11 @@ add_subdirectory(tests)
 # (missions, QoS profiles, the plot and demo scripts) in P/share/convoy-dds, found relative to
 # the executable (convoy/common/data_files.h), so the tree runs with no source checkout.
 include(GNUInstallDirs)
-install(TARGETS convoy_bench convoy_sweep_main convoy_agent_main sim_server convoy_gs hull_report
-                point_latency_bench network_scenario RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(CONVOY_INSTALLED_PROGRAMS convoy_bench convoy_sweep_main convoy_agent_main sim_server convoy_gs
+                              hull_report point_latency_bench network_scenario)
+install(TARGETS ${CONVOY_INSTALLED_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# What the install needs built, for a build that makes only that (the container image).
+add_custom_target(installed_programs DEPENDS ${CONVOY_INSTALLED_PROGRAMS})
 set(CONVOY_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/convoy-dds)
 install(DIRECTORY missions qos DESTINATION ${CONVOY_SHARE_DIR})
 install(PROGRAMS scripts/plot_convoy.py scripts/demo_dds.py scripts/bench_dds.py

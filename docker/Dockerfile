@@ -8,9 +8,7 @@ WORKDIR /src
 COPY . /src
 RUN rm -rf build build-* out \
  && scripts/install-deps \
- && scripts/build --target sim_server --target convoy_agent_main --target convoy_gs \
-      --target convoy_bench --target hull_report --target point_latency_bench \
-      --target network_scenario \
+ && scripts/build --target installed_programs \
  && cmake --install build --prefix /usr/local/convoy-install
 
 FROM debian:bookworm-slim
