@@ -1,4 +1,4 @@
-// The ConvoyPD behaviour in both modes, and ConvoyBaseline's speed bands and formation hold.
+// The ConvoyPD behaviour in both modes.
 #include "convoy/behaviours/convoy_pd.h"
 
 #include <gtest/gtest.h>
@@ -6,23 +6,10 @@
 #include <cmath>
 #include <vector>
 
-#include "convoy/behaviours/convoy_baseline.h"
+#include "behaviour_scene.h"
 
 namespace convoy::behaviours {
 namespace {
-
-struct Scene {
-  std::vector<helm::Contact> contacts;
-  helm::HelmContext ctx;
-  helm::UtilityGrid grid;
-  Scene() { ctx.contacts = &contacts; }
-  helm::BehaviourOutput at(helm::Behaviour& b, double t, double x, double y, double heading,
-                           double speed) {
-    ctx.time_s = t;
-    ctx.nav = {x, y, heading, speed, 0.0, t};
-    return b.tick(ctx, grid);
-  }
-};
 
 fleet::TrajectoryPoint point(std::uint64_t seq, double x, double y, double speed = 1.2) {
   fleet::TrajectoryPoint p;
@@ -283,28 +270,6 @@ TEST(ConvoyPdFollower, StaleNeighbourErrorsAreIgnored) {
   EXPECT_TRUE(bhv.take_error_report(10.0).has_value());
   EXPECT_FALSE(bhv.take_error_report(10.2).has_value());
   EXPECT_TRUE(bhv.take_error_report(10.6).has_value());
-}
-
-TEST(BaselineSpeed, Bands) {
-  const BaselineParams p;                                 // 1, 6.5, 7, 10, 45 m; lag delta 0.75
-  EXPECT_EQ(baseline_speed_mps(p, 1.2, 20.0, 0.5), 0.0);  // contact full stop
-  EXPECT_NEAR(baseline_speed_mps(p, 1.2, 3.75, 3.0), 1.2 * 2.75 / 5.5, 1e-12);   // slower
-  EXPECT_EQ(baseline_speed_mps(p, 1.2, 8.0, 8.0), 1.2);                          // lead speed
-  EXPECT_NEAR(baseline_speed_mps(p, 1.0, 27.5, 20.0), 1.0 + 0.75 * 0.5, 1e-12);  // lagging
-  EXPECT_EQ(baseline_speed_mps(p, 1.2, 60.0, 50.0), 1.5);  // 1.95 clamped to max 1.5
-}
-
-TEST(ConvoyBaseline, HoldsUntilTheTargetLeavesItsFirstMarker) {
-  BhvConvoyBaseline bhv("baseline", BaselineParams{});
-  bhv.make_follower("lead");
-  Scene s;
-  s.contacts = {{"lead", 0.0, 10.0, 0.0, 1.0, 0.0}};
-  ASSERT_TRUE(s.at(bhv, 0.0, 0.0, 0.0, 0.0, 0.0).has_objective);
-  EXPECT_EQ(bhv.follow_state().desired_speed_mps, 0.0);  // one marker, target 10 m away
-  s.contacts[0] = {"lead", 0.0, 14.0, 0.0, 1.0, 4.0};    // moved 4 m: a second marker
-  s.at(bhv, 4.0, 0.0, 0.0, 0.0, 0.0);
-  EXPECT_EQ(bhv.marker_count(), 2u);
-  EXPECT_GT(bhv.follow_state().desired_speed_mps, 0.0);
 }
 
 }  // namespace

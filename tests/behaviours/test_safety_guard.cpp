@@ -250,5 +250,34 @@ TEST(SafetyGuard, ValidationNamesTheField) {
   EXPECT_THROW(p.validate(), ConfigError);
 }
 
+TEST(SafetyGuard, TurnRateFromTwoReports) {
+  const SafetyGuardParams p;
+  const Contact before{"k", 0.0, 0.0, 350.0, 1.0, 10.0};
+  // 14 deg across north in 0.5 s: 28 deg/s, clamped.
+  EXPECT_NEAR(contact_turn_rate_degps(p, before, 4.0, 10.5), p.max_contact_turn_rate_degps, 1e-9);
+  EXPECT_NEAR(contact_turn_rate_degps(p, before, 346.0, 10.5), -8.0, 1e-9);
+  EXPECT_DOUBLE_EQ(contact_turn_rate_degps(p, Contact{}, 10.0, 10.5), 0.0);  // first report
+  EXPECT_DOUBLE_EQ(contact_turn_rate_degps(p, before, 340.0, 10.0), 0.0);    // same stamp
+  EXPECT_DOUBLE_EQ(contact_turn_rate_degps(p, before, 340.0, 9.0), 0.0);     // out of order
+  EXPECT_DOUBLE_EQ(contact_turn_rate_degps(p, before, 340.0, 13.0), 0.0);    // too far apart
+  EXPECT_DOUBLE_EQ(contact_turn_rate_degps(p, before, kNan, 10.5), 0.0);
+}
+
+TEST(SafetyGuard, PredictsATurningContactOnItsArc) {
+  // A hull 9.5 m ahead and 3 m to starboard, heading west at 0.6 m/s: running straight it
+  // crosses our track ahead of us and we pass it 2.3 m off at 1 m/s. Swinging south at
+  // 10 deg/s it comes round onto our bow, and the guard does not let us drive on.
+  SafetyGuardParams p;
+  p.contact_turn_time_constant_s = 4.0;
+  Contact straight{"k", 3.0, 9.5, 270.0, 0.6, 0.0};
+  EXPECT_FALSE(guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {straight}).slowed);
+  Contact turning = straight;
+  turning.turn_rate_degps = -10.0;  // to port: west, then south
+  const GuardResult g = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {turning});
+  EXPECT_TRUE(g.slowed || g.turned);
+  p.contact_turn_time_constant_s = 0.0;  // the default: straight on
+  EXPECT_FALSE(guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {turning}).slowed);
+}
+
 }  // namespace
 }  // namespace convoy::behaviours

@@ -98,6 +98,38 @@ TEST(Frontseat, IncrementalSpeedPidAddsToLastThrust) {
   EXPECT_DOUBLE_EQ(fs.update(0.3).thrust_pct, 0.0);  // never below zero
 }
 
+TEST(Frontseat, BrakingCapsTheThrustAtTheHoldingThrustAtOnce) {
+  // Cruising at 1.3 m/s on 45 % thrust, the guard asks for 0.4 m/s: the loop alone takes the
+  // thrust down by 0.9 % per call; braking drops it to 13 + 26 x 0.4 = 23.4 % at once, and lets
+  // the loop work below that.
+  FrontseatParams p;
+  p.brake_base_pct = kM300BrakeBasePct;
+  p.brake_pct_per_mps = kM300BrakePctPerMps;
+  Frontseat fs(p);
+  fs.set_nav(0.0, 0.0, 0.0);
+  fs.set_helm(0.0, 45.0 / p.speed_pid.kp, 0.0);
+  fs.update(0.0);  // thrust 45 %
+  fs.set_nav(0.0, 1.3, 0.1);
+  fs.set_helm(0.0, 0.4, 0.1);
+  EXPECT_NEAR(fs.update(0.1).thrust_pct, 45.0 - 0.9, 1e-9);
+  fs.set_brake(true);
+  EXPECT_NEAR(fs.update(0.2).thrust_pct, 23.4, 1e-9);
+  EXPECT_NEAR(fs.update(0.3).thrust_pct, 23.4 - 0.9, 1e-9);  // the loop goes on from there
+  fs.set_nav(0.0, 0.3, 0.4);
+  EXPECT_NEAR(fs.update(0.4).thrust_pct, 22.5 + 0.1, 1e-9);  // and back up, under the cap
+  fs.set_brake(false);
+  fs.set_helm(0.0, 1.3, 0.5);
+  EXPECT_NEAR(fs.update(0.5).thrust_pct, 22.6 + 1.0, 1e-9);  // no cap once released
+  // Both brake parameters 0 (the default): no cap.
+  p.brake_base_pct = 0.0;
+  p.brake_pct_per_mps = 0.0;
+  Frontseat off(p);
+  off.set_brake(true);
+  off.set_nav(0.0, 0.0, 0.0);
+  off.set_helm(0.0, 45.0, 0.0);
+  EXPECT_NEAR(off.update(0.0).thrust_pct, 45.0, 1e-9);
+}
+
 TEST(Frontseat, ZeroDesiredSpeedGivesZeroThrustAndRudder) {
   Frontseat fs(factor_mode());
   fs.set_nav(0.0, 1.0, 0.0);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -135,6 +136,11 @@ TEST(Helm, HeavierWeightWinsEitherWay) {
   const HelmDecision d = helm.tick(context());
   EXPECT_DOUBLE_EQ(d.course_deg, 90.0);
   EXPECT_NEAR(d.speed_mps, 0.5, 1e-12);
+  // Between steps, the lighter objective's slope pulls the speed up within the step, never past.
+  helm.set_speed_between_steps(true);
+  const HelmDecision between = helm.tick(context());
+  EXPECT_GT(between.speed_mps, 0.5);
+  EXPECT_LT(between.speed_mps, 0.55);
 }
 
 TEST(Helm, CoursePeakAcrossNorth) {
@@ -291,6 +297,42 @@ TEST(DecisionDomain, SpeedIndexRoundsAndClamps) {
   EXPECT_EQ(speed_index_of(std::numeric_limits<double>::quiet_NaN()), 0);
   EXPECT_EQ(speed_index_of(std::numeric_limits<double>::infinity()), 0);
   for (int s = 0; s < kSpeedCount; ++s) EXPECT_EQ(speed_index_of(speed_of(s)), s);
+}
+
+TEST(DecisionDomain, RefinedSpeedIsTheTentVertex) {
+  // A tent of slope 100 per m/s with its top at 1.243 m/s, sampled at 1.1, 1.2 and 1.3.
+  const auto tent = [](double v) {
+    return static_cast<float>(100.0 - 100.0 * std::abs(v - 1.243));
+  };
+  EXPECT_NEAR(refined_speed_mps(12, tent(1.1), tent(1.2), tent(1.3)), 1.243, 1e-5);
+  const auto low = [](double v) { return static_cast<float>(50.0 - 30.0 * std::abs(v - 0.68)); };
+  EXPECT_NEAR(refined_speed_mps(7, low(0.6), low(0.7), low(0.8)), 0.68, 1e-5);
+  // Symmetric about the cell: the cell itself.
+  EXPECT_DOUBLE_EQ(refined_speed_mps(12, 90.0f, 100.0f, 90.0f), speed_of(12));
+  // Never more than half a step off, whatever the utilities.
+  EXPECT_NEAR(refined_speed_mps(5, 0.0f, 100.0f, 99.999f), 0.55, 1e-4);
+  EXPECT_LE(refined_speed_mps(5, 0.0f, 100.0f, 99.999f), 0.55);
+}
+
+TEST(DecisionDomain, RefinedSpeedKeepsTheGridWhereNothingPointsOff) {
+  EXPECT_DOUBLE_EQ(refined_speed_mps(0, 0.0f, 100.0f, 90.0f), 0.0);  // a stop stays a stop
+  EXPECT_DOUBLE_EQ(refined_speed_mps(kSpeedCount - 1, 90.0f, 100.0f, 0.0f), kMaxSpeedMps);
+  EXPECT_DOUBLE_EQ(refined_speed_mps(8, 50.0f, 100.0f, 100.0f), speed_of(8));  // a plateau
+  EXPECT_DOUBLE_EQ(refined_speed_mps(8, 100.0f, 100.0f, 50.0f), speed_of(8));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_DOUBLE_EQ(refined_speed_mps(8, nan, 100.0f, 50.0f), speed_of(8));
+  EXPECT_DOUBLE_EQ(refined_speed_mps(8, 50.0f, nan, 50.0f), speed_of(8));
+}
+
+TEST(Helm, SpeedBetweenGridStepsFromTheUtility) {
+  // The convoy law wants 1.243 m/s: between steps the helm gives it, not the grid's 1.2.
+  Helm helm;
+  helm.add(std::make_unique<PeakBehaviour>("law", 90.0, 1.243, 100.0));
+  EXPECT_NEAR(helm.tick(context()).speed_mps, 1.2, 1e-12);
+  helm.set_speed_between_steps(true);
+  const HelmDecision d = helm.tick(context());
+  EXPECT_DOUBLE_EQ(d.course_deg, 90.0);
+  EXPECT_NEAR(d.speed_mps, 1.243, 1e-4);
 }
 
 TEST(DecisionDomain, CourseIndexRoundsAndWraps) {

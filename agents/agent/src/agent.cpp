@@ -113,7 +113,10 @@ void Agent::handle(const fleet::FleetMessage& message) {
     }
     helm::Contact& c = contacts_[n->vehicle];
     if (n->stamp_s < c.stamp_s) return;  // out of order
+    const double rate_degps =
+        behaviours::contact_turn_rate_degps(params_.safety_guard, c, n->heading_deg, n->stamp_s);
     c = helm::Contact{n->vehicle, n->x_m, n->y_m, n->heading_deg, n->speed_mps, n->stamp_s};
+    c.turn_rate_degps = rate_degps;
     // It left the convoy (a return command we may have missed): not a place to follow.
     if (n->role == Role::kReturning) drop_from_chain(n->vehicle);
     // Only what it says now counts below: a late copy from a partition is history.
@@ -588,6 +591,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
                     (blocked && role_ != Role::kReturning);
   snapshot_.guard_pivot = !held && guard.pivot;
   frontseat_.set_pivot(snapshot_.guard_pivot);
+  frontseat_.set_brake(snapshot_.guard_slowed);
   snapshot_.commanded_course_deg =
       stop && !snapshot_.guard_pivot ? snapshot_.decision.course_deg : guard.course_deg;
   snapshot_.commanded_speed_mps = stop ? 0.0 : guard.speed_mps;

@@ -1,5 +1,6 @@
 #include "convoy/behaviours/convoy_baseline.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "convoy/common/angles.h"
@@ -22,6 +23,38 @@ double baseline_speed_mps(const BaselineParams& p, double lead, double range, do
     speed = lead + p.lag_speed_delta_mps;
   }
   return std::clamp(speed, 0.0, p.max_speed_mps);
+}
+
+BaselineBand baseline_band(const BaselineParams& p, double range, double contact) {
+  if (contact <= p.full_stop_range_m) return BaselineBand::kFullStop;
+  if (range <= p.slower_range_m) return BaselineBand::kClose;
+  if (range <= p.ideal_range_m) return BaselineBand::kIdealClose;
+  if (range <= p.faster_range_m) return BaselineBand::kIdealFar;
+  if (range <= p.full_lag_range_m) return BaselineBand::kFar;
+  return BaselineBand::kFullLag;
+}
+
+std::array<float, helm::kSpeedCount> baseline_speed_utility(double desired, BaselineBand band) {
+  double at_stop = 0.0;
+  double at_top = 0.0;
+  switch (band) {
+    case BaselineBand::kFullStop: break;
+    case BaselineBand::kClose: at_stop = 50.0; break;
+    case BaselineBand::kIdealClose: at_stop = 25.0; break;
+    case BaselineBand::kIdealFar: at_top = 25.0; break;
+    case BaselineBand::kFar: at_top = 50.0; break;
+    case BaselineBand::kFullLag: at_top = 75.0; break;
+  }
+  const double peak = std::isfinite(desired) ? std::clamp(desired, 0.0, helm::kMaxSpeedMps) : 0.0;
+  std::array<float, helm::kSpeedCount> out{};
+  for (int s = 0; s < helm::kSpeedCount; ++s) {
+    const double v = helm::speed_of(s);
+    double u = 100.0;
+    if (v < peak) u = at_stop + (100.0 - at_stop) * v / peak;
+    if (v > peak) u = 100.0 - (100.0 - at_top) * (v - peak) / (helm::kMaxSpeedMps - peak);
+    out[static_cast<std::size_t>(s)] = static_cast<float>(u);
+  }
+  return out;
 }
 
 BhvConvoyBaseline::BhvConvoyBaseline(std::string name, const BaselineParams& params)
@@ -106,7 +139,11 @@ helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
     follow_.desired_speed_mps = 0.0;
   }
   follow_.desired_course_deg = bearing_deg(aim_x - x, aim_y - y);
-  return follow_objective(follow_, params_.course_base_width_deg, params_.priority, grid);
+  const BaselineBand band = follow_.desired_speed_mps > 0.0
+                                ? baseline_band(params_, range, contact_range)
+                                : BaselineBand::kFullStop;
+  return follow_objective(follow_, params_.course_base_width_deg, params_.priority,
+                          baseline_speed_utility(follow_.desired_speed_mps, band), grid);
 }
 
 }  // namespace convoy::behaviours

@@ -76,8 +76,16 @@ void join_turn_aim(const fleet::TrajectoryPoint& p, double x_m, double y_m,
 
 helm::BehaviourOutput follow_objective(const ConvoyFollowState& state, double course_base_width_deg,
                                        double priority, helm::UtilityGrid& grid) {
+  return follow_objective(state, course_base_width_deg, priority,
+                          helm::speed_peak({state.desired_speed_mps, 0.2, 1.0, 20.0}), grid);
+}
+
+helm::BehaviourOutput follow_objective(const ConvoyFollowState& state, double course_base_width_deg,
+                                       double priority,
+                                       const std::array<float, helm::kSpeedCount>& speed_utility,
+                                       helm::UtilityGrid& grid) {
   grid.set_coupled(helm::course_peak({state.desired_course_deg, 0.0, course_base_width_deg, 0.0}),
-                   helm::speed_peak({state.desired_speed_mps, 0.2, 1.0, 20.0}), 1.0, 1.0);
+                   speed_utility, 1.0, 1.0);
   helm::BehaviourOutput out;
   out.has_objective = true;
   out.priority_weight = priority;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "convoy/common/angles.h"
 #include "convoy/common/validation.h"
@@ -15,11 +17,29 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Slack on "no closer than now": the prediction of a parallel contact wobbles by rounding.
 constexpr double kNoCloserSlackM = 0.01;
 
-// A contact now (dead-reckoned to the guard's time) and its velocity.
+// A contact now (dead-reckoned to the guard's time), where it will be at each prediction step
+// (track[0] is now), and whether it is an unseen stop.
 struct Moving {
-  double x_m, y_m, vx_mps, vy_mps, range_m;
+  double x_m, y_m, range_m;
   bool unseen;
+  std::vector<std::pair<double, double>> track;
 };
+
+// Runs a contact on for dt_s from (x, y, heading) at speed, turning at rate_degps that dies away
+// with time constant tau_s (tau_s <= 0: straight on).
+void run_on(double& x, double& y, double& heading_deg, double& rate_degps, double speed_mps,
+            double tau_s, double dt_s) {
+  double turn_deg = 0.0;
+  if (tau_s > 0.0 && rate_degps != 0.0) {
+    const double decay = std::exp(-dt_s / tau_s);
+    turn_deg = rate_degps * tau_s * (1.0 - decay);
+    rate_degps *= decay;
+  }
+  const double mid_rad = deg_to_rad(heading_deg + turn_deg / 2.0);
+  x += speed_mps * dt_s * std::sin(mid_rad);
+  y += speed_mps * dt_s * std::cos(mid_rad);
+  heading_deg += turn_deg;
+}
 
 // The turn-away check samples half a circle this finely.
 constexpr int kTurnSamples = 12;
@@ -68,10 +88,9 @@ class Predictor {
       rate = 0.0;
       for (std::size_t k = 0; k < near_.size(); ++k) {  // where it stays meanwhile
         const Moving& c = near_[k];
-        const double t = (i - 1) * p_.step_s;
-        for (double tt = 0.0; tt <= t; tt += p_.step_s) {
-          const double dx = c.x_m + c.vx_mps * tt - x;
-          const double dy = c.y_m + c.vy_mps * tt - y;
+        for (int j = 0; j < i; ++j) {
+          const double dx = c.track[j].first - x;
+          const double dy = c.track[j].second - y;
           min_d_[k] = std::min(min_d_[k], dx * dx + dy * dy);
         }
       }
@@ -97,18 +116,16 @@ class Predictor {
       y += ds * std::cos(mid_rad);
       heading += turn;
       u = u_next;
-      const double t = i * p_.step_s;
       for (std::size_t k = 0; k < near_.size(); ++k) {  // squared here, rooted below
         const Moving& c = near_[k];
-        const double dx = c.x_m + c.vx_mps * t - x;
-        const double dy = c.y_m + c.vy_mps * t - y;
+        const double dx = c.track[i].first - x;
+        const double dy = c.track[i].second - y;
         min_d_[k] = std::min(min_d_[k], dx * dx + dy * dy);
       }
     }
     for (double& d : min_d_) d = std::sqrt(d);
     clear = true;
     double closest = kInf;
-    const double end_t = steps_ * p_.step_s;
     for (std::size_t k = 0; k < near_.size(); ++k) {
       const Moving& c = near_[k];
       closest = std::min(closest, min_d_[k]);
@@ -122,7 +139,7 @@ class Predictor {
       floor_[k] = p_.escape_distance_m + rise * (p_.clear_distance_m - p_.escape_distance_m);
       bool escapes = c.range_m < p_.escape_range_m && min_d_[k] >= floor_[k];
       if (escapes && !c.unseen) {  // unseen ones: the turn-away check below instead
-        const double end_d = std::hypot(c.x_m + c.vx_mps * end_t - x, c.y_m + c.vy_mps * end_t - y);
+        const double end_d = std::hypot(c.track[steps_].first - x, c.track[steps_].second - y);
         escapes = end_d > c.range_m;
       }
       if (!escapes) clear = false;
@@ -175,6 +192,16 @@ class Predictor {
 
 }  // namespace
 
+double contact_turn_rate_degps(const SafetyGuardParams& params, const helm::Contact& previous,
+                               double heading_deg, double stamp_s) {
+  if (previous.name.empty() || previous.unseen) return 0.0;
+  const double dt_s = stamp_s - previous.stamp_s;
+  if (!(dt_s > 0.0) || !(dt_s <= params.contact_turn_max_gap_s)) return 0.0;
+  const double rate = wrap_deg_180(heading_deg - previous.heading_deg) / dt_s;
+  if (!std::isfinite(rate)) return 0.0;
+  return std::clamp(rate, -params.max_contact_turn_rate_degps, params.max_contact_turn_rate_degps);
+}
+
 GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const helm::OwnNav& nav,
                          double course_deg, double speed_mps,
                          const std::vector<helm::Contact>& contacts) {
@@ -188,23 +215,35 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
   const double top_speed = std::max(std::max(nav.speed_mps, 0.0), wanted);
   const double creep_radius_m =
       params.min_turn_radius_m + params.turn_radius_per_speed_s * params.creep_speed_mps;
+  const int steps = std::max(1, static_cast<int>(std::ceil(params.horizon_s / params.step_s)));
   std::vector<Moving> near;
   for (const helm::Contact& c : contacts) {
     if (!finite_contact(c)) continue;
     const double age_s = now_s - c.stamp_s;
     if (!(age_s <= params.contact_timeout_s)) continue;
-    const double rad = deg_to_rad(c.heading_deg);
     const double speed = c.unseen ? 0.0 : c.speed_mps;
-    const double vx = speed * std::sin(rad);
-    const double vy = speed * std::cos(rad);
+    const double tau_s = params.contact_turn_time_constant_s;
+    double rate = c.unseen || !std::isfinite(c.turn_rate_degps)
+                      ? 0.0
+                      : std::clamp(c.turn_rate_degps, -params.max_contact_turn_rate_degps,
+                                   params.max_contact_turn_rate_degps);
+    double x = c.x_m, y = c.y_m, heading = c.heading_deg;
+    // Dead-reckoned to now (never backwards) in steps no longer than the prediction's.
     const double dt = std::max(age_s, 0.0);
-    const double x = c.x_m + vx * dt;
-    const double y = c.y_m + vy * dt;
+    const int catch_up = static_cast<int>(std::ceil(dt / params.step_s));
+    for (int j = 0; j < catch_up; ++j) run_on(x, y, heading, rate, speed, tau_s, dt / catch_up);
     const double range = std::hypot(x - nav.x_m, y - nav.y_m);
     // Out of reach within the horizon whatever either does (and of a turn after it).
     const double reach_m = params.clear_distance_m + (c.unseen ? 2.0 * creep_radius_m : 0.0);
     if (range > reach_m + (top_speed + speed) * params.horizon_s) continue;
-    near.push_back({x, y, vx, vy, range, c.unseen});
+    Moving m{x, y, range, c.unseen, {}};
+    m.track.reserve(static_cast<std::size_t>(steps) + 1);
+    m.track.emplace_back(x, y);
+    for (int j = 1; j <= steps; ++j) {
+      run_on(x, y, heading, rate, speed, tau_s, params.step_s);
+      m.track.emplace_back(x, y);
+    }
+    near.push_back(std::move(m));
   }
   if (near.empty()) return out;
   Predictor predictor(params, nav, std::move(near));

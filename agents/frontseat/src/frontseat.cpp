@@ -92,6 +92,10 @@ FrontseatOutput Frontseat::update(double now_s) {
     thrust = desired_speed_mps_ * params_.speed_factor_pct_per_mps;
   } else {
     thrust = thrust_pct_ + speed_pid_.run(desired_speed_mps_ - speed_mps_, now_s);
+    if (brake_ && (params_.brake_base_pct > 0.0 || params_.brake_pct_per_mps > 0.0)) {
+      thrust =
+          std::min(thrust, params_.brake_base_pct + params_.brake_pct_per_mps * desired_speed_mps_);
+    }
   }
   thrust_pct_ = std::clamp(thrust, 0.0, params_.max_thrust_pct);
 

@@ -19,6 +19,15 @@ int course_index_of(double course_deg) {
   return static_cast<int>(i % kCourseCount);
 }
 
+double refined_speed_mps(int speed_index, float below, float at, float above) {
+  const double grid_mps = speed_of(speed_index);
+  if (speed_index <= 0 || speed_index >= kSpeedCount - 1) return grid_mps;
+  if (!(at > below) || !(at > above)) return grid_mps;  // also a non-finite utility
+  const double drop = static_cast<double>(at) - std::min(below, above);
+  const double offset = (static_cast<double>(above) - below) / (2.0 * drop);
+  return grid_mps + std::clamp(offset, -0.5, 0.5) * kSpeedStepMps;
+}
+
 void UtilityGrid::fill(float value) {
   std::fill(cells_.begin(), cells_.end(), value);
 }

@@ -59,8 +59,16 @@ HelmDecision Helm::tick(const HelmContext& ctx) {
   for (std::size_t i = 1; i < kCellCount; ++i) {
     if (total_[i] > total_[best]) best = i;
   }
-  decision.course_deg = course_of(static_cast<int>(best % kCourseCount));
-  decision.speed_mps = speed_of(static_cast<int>(best / kCourseCount));
+  const int course = static_cast<int>(best % kCourseCount);
+  const int speed = static_cast<int>(best / kCourseCount);
+  decision.course_deg = course_of(course);
+  const auto cell = [&](int s) {
+    return s >= 0 && s < kSpeedCount ? total_[static_cast<std::size_t>(s * kCourseCount + course)]
+                                     : 0.0f;
+  };
+  decision.speed_mps = speed_between_steps_
+                           ? refined_speed_mps(speed, cell(speed - 1), cell(speed), cell(speed + 1))
+                           : speed_of(speed);
   return decision;
 }
 

@@ -13,18 +13,32 @@
 //   convoy range  <= full_lag           -> lead + lag_delta * (range - faster) / (full_lag -
 //   faster) otherwise                           -> lead + lag_delta
 
+#include <array>
 #include <deque>
 #include <string>
 
 #include "convoy/behaviours/convoy_pd.h"
 #include "convoy/behaviours/params.h"
 #include "convoy/helm/behaviour.h"
+#include "convoy/helm/decision_domain.h"
 
 namespace convoy::behaviours {
 
 /// The banded speed policy above, as a pure function.
 double baseline_speed_mps(const BaselineParams& p, double lead_speed_mps, double convoy_range_m,
                           double contact_range_m);
+
+/// Which band of the policy a range falls in (the authors' correction modes).
+enum class BaselineBand { kFullStop, kClose, kIdealClose, kIdealFar, kFar, kFullLag };
+BaselineBand baseline_band(const BaselineParams& p, double convoy_range_m, double contact_range_m);
+
+/// The speed objective, shaped as the authors' behaviour shapes it: 100 at the desired speed,
+/// falling linearly to an end utility at a stop and at the domain's top speed, both 0 but for
+/// the end the band corrects towards: close 50 and ideal-close 25 at a stop, ideal-far 25, far
+/// 50 and full lag 75 at the top speed. Next to the helm's other objectives it leans the choice
+/// the way the band corrects.
+std::array<float, helm::kSpeedCount> baseline_speed_utility(double desired_speed_mps,
+                                                            BaselineBand band);
 
 class BhvConvoyBaseline : public helm::Behaviour {
  public:

@@ -54,6 +54,11 @@ struct ConvoyFollowState {
 /// 50/50, with the given priority weight.
 helm::BehaviourOutput follow_objective(const ConvoyFollowState& state, double course_base_width_deg,
                                        double priority, helm::UtilityGrid& grid);
+/// The same with the speed utility given (ConvoyBaseline's, shaped by its speed band).
+helm::BehaviourOutput follow_objective(const ConvoyFollowState& state, double course_base_width_deg,
+                                       double priority,
+                                       const std::array<float, helm::kSpeedCount>& speed_utility,
+                                       helm::UtilityGrid& grid);
 
 class BhvConvoyPd : public helm::Behaviour {
  public:

@@ -297,6 +297,15 @@ struct SafetyGuardParams {
   double creep_speed_mps = 0.2;
   double course_step_deg = 5.0;    ///< other courses are tried this far apart, nearest first
   double contact_timeout_s = 5.0;  ///< contacts with older reports are not predicted
+  /// A contact's turn rate (contact_turn_rate_degps, from reports at most contact_turn_max_gap_s
+  /// apart, clamped to max_contact_turn_rate_degps) dies away in the prediction with this time
+  /// constant: at 4 s a hull turning at 10 deg/s is predicted to turn 40 deg more. 0 (the
+  /// default): straight on. The close-quarters set of docs/autonomy.md uses 4 s with a 4 m
+  /// clear distance (escape 3 m within 5 m) and the frontseat's brake; it is not the default
+  /// yet, as it slows the regrouping after a partition.
+  double contact_turn_time_constant_s = 0.0;
+  double max_contact_turn_rate_degps = 20.0;
+  double contact_turn_max_gap_s = 2.0;
   /// Last resort, boxed in at a standstill (at most pivot_max_speed_mps) with nothing but a
   /// stop clear while the helm wants to move: a pivot on the spot (frontseat set_pivot) to the
   /// nearest course clear at a creep (waiting for a hull holding at its home would last for
@@ -326,6 +335,9 @@ struct SafetyGuardParams {
     v("creep_speed_mps", s.creep_speed_mps, non_negative());
     v("course_step_deg", s.course_step_deg, in_range(0.1, 90.0));
     v("contact_timeout_s", s.contact_timeout_s, positive());
+    v("contact_turn_time_constant_s", s.contact_turn_time_constant_s, non_negative());
+    v("max_contact_turn_rate_degps", s.max_contact_turn_rate_degps, in_range(0.0, 360.0));
+    v("contact_turn_max_gap_s", s.contact_turn_max_gap_s, positive());
     v("pivot", s.pivot);
     v("pivot_rate_degps", s.pivot_rate_degps, positive());
     v("pivot_time_constant_s", s.pivot_time_constant_s, positive());

@@ -7,8 +7,11 @@
 // if that leaves no more than a creep, it turns to the clear course nearest the helm's.
 //
 // Prediction: own heading turns the short way to the candidate course at a rate set by the
-// speed and own speed moves to the candidate speed with a first-order lag; contacts run
-// straight, dead-reckoned from their reports (never backwards); unseen ones stay put.
+// speed and own speed moves to the candidate speed with a first-order lag; contacts run on from
+// their reports (never backwards) at their speed, straight or, with contact_turn_time_constant_s
+// > 0, turning at the rate their last two reports showed, a rate that dies away (a joiner
+// swinging onto the trail straightens out: dead-reckoned straight, two hulls turning towards
+// each other both looked clear until they touched); unseen ones stay put.
 
 #include <string>
 #include <vector>
@@ -29,6 +32,12 @@ struct GuardResult {
   double predicted_min_separation_m = 0.0;
   bool pivot = false;  ///< turn on the spot to course_deg first
 };
+
+/// A contact's turn rate from its previous report and a new one: the heading change over the
+/// time between them, clamped to max_contact_turn_rate_degps; 0 for a first report (no name),
+/// an unseen one, reports out of order or further apart than contact_turn_max_gap_s.
+double contact_turn_rate_degps(const SafetyGuardParams& params, const helm::Contact& previous,
+                               double heading_deg, double stamp_s);
 
 /// Pure: the same inputs give the same result. A contact with a non-finite field, a negative
 /// speed or a report older than contact_timeout_s is skipped; non-finite own nav or decision

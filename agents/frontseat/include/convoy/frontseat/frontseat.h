@@ -25,6 +25,11 @@
 namespace convoy::frontseat {
 
 enum class SpeedMode { kIncrementalPid, kSpeedFactor };
+
+/// The thrust that holds a speed u on the M300, about base + per_mps x u
+/// (FrontseatParams::brake_*).
+inline constexpr double kM300BrakeBasePct = 13.0;
+inline constexpr double kM300BrakePctPerMps = 26.0;
 const char* to_string(SpeedMode mode);  ///< "incremental_pid", "speed_factor"
 /// Sets `out` to the mode named by to_string(); false if there is none.
 bool from_string(std::string_view text, SpeedMode& out);
@@ -62,6 +67,15 @@ struct FrontseatParams {
   double pivot_forward_pct = 25.0;
   double pivot_reverse_pct = 40.0;
   double pivot_done_deg = 10.0;
+  /// Braking (set_brake: the agent's while the safety guard lowers the helm's speed): the
+  /// thrust is at most brake_base_pct + brake_pct_per_mps x desired speed, the thrust that
+  /// holds that speed on the M300 (force table and damping: 21 % at 0.3 m/s, 29 % at 0.6, 44 %
+  /// at 1.2), so that the hull coasts down to it as the guard predicts. The incremental loop
+  /// alone lowers thrust by kp x error per step, 7 %/s for 0.7 m/s too fast: a hull the guard
+  /// had slowed to 0.4 m/s ran on at 1.3 m/s for 3 s into another. Both 0 (the default): no
+  /// braking; the M300's values are kM300BrakeBasePct and kM300BrakePctPerMps.
+  double brake_base_pct = 0.0;
+  double brake_pct_per_mps = 0.0;
   double stale_timeout_s = 2.0;
   double control_period_s = 0.1;  ///< the rate update() is meant to be called at
 
@@ -79,6 +93,8 @@ struct FrontseatParams {
     v("pivot_forward_pct", s.pivot_forward_pct, in_range(0.0, 100.0));
     v("pivot_reverse_pct", s.pivot_reverse_pct, in_range(0.0, 100.0));
     v("pivot_done_deg", s.pivot_done_deg, in_range(1.0, 90.0));
+    v("brake_base_pct", s.brake_base_pct, in_range(0.0, 100.0));
+    v("brake_pct_per_mps", s.brake_pct_per_mps, non_negative());
     v("stale_timeout_s", s.stale_timeout_s, positive());
     v("control_period_s", s.control_period_s, positive());
   }
@@ -106,6 +122,8 @@ class Frontseat {
   /// While on, update() turns the hull on the spot towards the helm's heading (whatever the
   /// helm's speed) until within pivot_done_deg, then drives as usual.
   void set_pivot(bool on) { pivot_ = on; }
+  /// While on, the thrust is capped as FrontseatParams::brake_* say (incremental mode).
+  void set_brake(bool on) { brake_ = on; }
 
   /// One control step at now_s.
   FrontseatOutput update(double now_s);
@@ -129,6 +147,7 @@ class Frontseat {
   double heading_unwrapped_deg_ = 0.0;  ///< the measured heading, continuous across 0/360
   double thrust_pct_ = 0.0;
   bool pivot_ = false;
+  bool brake_ = false;
 };
 
 const char* to_string(FrontseatStatus status);

@@ -26,6 +26,8 @@ struct Contact {
   double heading_deg = 0.0;
   double speed_mps = 0.0;
   double stamp_s = 0.0;
+  /// Turn rate (deg/s, clockwise positive) from its last two reports; 0 when not known.
+  double turn_rate_degps = 0.0;
   /// Not a report but where a hull gone silent may have stopped: it will not move out of
   /// anyone's way (the safety guard keeps room to turn away from it).
   bool unseen = false;

@@ -25,6 +25,15 @@ int speed_index_of(double speed_mps);
 /// Nearest course index for a compass course (wrapped).
 int course_index_of(double course_deg);
 
+/// The speed between grid steps that the utility around the best cell points at: the vertex of
+/// the tent (two lines of equal and opposite slope) through the best cell's utility `at` and its
+/// speed neighbours' on the same course, `below` and `above`, at most half a step off. A 0.1 m/s
+/// grid alone rounds a wanted 1.243 m/s to 1.2, and a convoy law asking for a few cm/s more
+/// than its target gets nothing (ConvoyBaseline sat 12 m behind its target that way). Keeps the
+/// grid speed at either end of the domain, when `at` is not strictly above `below`, and when
+/// `above` equals `at` (a plateau: the lowest of equals, as the helm's tie-break).
+double refined_speed_mps(int speed_index, float below, float at, float above);
+
 /// Utility over the domain, values nominally in [0, 100]; cell (course c, speed s) at
 /// s * kCourseCount + c, so that one speed row is contiguous.
 class UtilityGrid {
