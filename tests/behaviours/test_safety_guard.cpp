@@ -213,6 +213,75 @@ TEST(SafetyGuard, AnUnseenHullStaysPutWhateverItLastReported) {
   EXPECT_TRUE(g.slowed || g.turned);
 }
 
+/// The guard's distances of the missions' close-quarters set: 4 m, escape 3 m within 5 m.
+SafetyGuardParams close_quarters() {
+  SafetyGuardParams p;
+  p.clear_distance_m = 4.0;
+  p.escape_distance_m = 3.0;
+  p.escape_range_m = 5.0;
+  return p;
+}
+
+TEST(SafetyGuard, KeepsLessRoomFromAPossibleStopThanFromAHull) {
+  // Close-quarters distances (4 m, escape 3 m within 5 m): a stopped hull 3 m off the course,
+  // 8 m ahead, is too close to pass at speed. Where a silent hull may have stopped, the same
+  // point goes nowhere, and 2 m from it (unseen_clear_distance_m) is enough.
+  SafetyGuardParams p = close_quarters();
+  p.unseen_clear_distance_m = 2.0;
+  const GuardResult hull = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {contact(3.0, 8.0)});
+  EXPECT_TRUE(hull.slowed || hull.turned);
+  const GuardResult stop = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {unseen(3.0, 8.0)});
+  EXPECT_FALSE(stop.slowed);
+  EXPECT_FALSE(stop.turned);
+  EXPECT_NEAR(stop.predicted_min_separation_m, 3.0, 0.05);
+  // At most the full distance: an unseen distance above it changes nothing.
+  p.unseen_clear_distance_m = 6.0;
+  const GuardResult capped = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {unseen(3.0, 8.0)});
+  EXPECT_TRUE(capped.slowed || capped.turned);
+  // Nearer than 2 m from the stop is not clear either.
+  p.unseen_clear_distance_m = 2.0;
+  const GuardResult close = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {unseen(1.5, 8.0)});
+  EXPECT_TRUE(close.slowed || close.turned);
+}
+
+TEST(SafetyGuard, StandsOnForAHullThatGivesWayFromAbaftTheBeam) {
+  // A hull 3 m to starboard, 2 m astern, coming up at 1.3 m/s while we hold 1.0 m/s: it passes
+  // 3 m off. One ahead of us in the chain is kept 4 m off; one behind (it gives way) only
+  // stand_on_clear_distance_m, 2 m here, as it keeps clear itself.
+  SafetyGuardParams p = close_quarters();
+  p.stand_on_clear_distance_m = 2.0;
+  Contact hull = contact(3.0, -2.0, 0.0, 1.3);
+  EXPECT_TRUE(guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {hull}).slowed);
+  hull.gives_way = true;
+  const GuardResult g = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {hull});
+  EXPECT_FALSE(g.slowed);
+  EXPECT_FALSE(g.turned);
+  // Ahead of the beam it is kept clear of as any other: we would run into it.
+  Contact ahead = contact(3.0, 8.0);
+  ahead.gives_way = true;
+  EXPECT_TRUE(guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {ahead}).slowed);
+  // A close call is still one: 1.5 m off, even a hull that gives way is not let by.
+  hull = contact(1.5, -2.0, 0.0, 1.3);
+  hull.gives_way = true;
+  const GuardResult close = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {hull});
+  EXPECT_TRUE(close.slowed || close.turned);
+}
+
+TEST(SafetyGuard, SaysWhetherAHullHeardOrOnlyAPossibleStopIsInTheWay) {
+  const SafetyGuardParams p;
+  const GuardResult clear = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {contact(10.0, 8.0)});
+  EXPECT_FALSE(clear.heard_in_way);
+  const GuardResult hull = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {contact(0.0, 8.0)});
+  EXPECT_TRUE(hull.slowed);
+  EXPECT_TRUE(hull.heard_in_way);
+  const GuardResult stop = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {unseen(0.0, 8.0)});
+  EXPECT_TRUE(stop.slowed || stop.turned);
+  EXPECT_FALSE(stop.heard_in_way);
+  const GuardResult both =
+      guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {unseen(0.0, 8.0), contact(0.0, 8.5)});
+  EXPECT_TRUE(both.heard_in_way);
+}
+
 TEST(SafetyGuard, PivotsOnTheSpotWhenBoxedInAtAStandstill) {
   // Stopped 2 m short of a dead hull's possible stops, across the bow: no move under way gets
   // clear; a pivot does, to a course well off the line of them, then a creep that keeps the
@@ -247,6 +316,12 @@ TEST(SafetyGuard, ValidationNamesTheField) {
   }
   p = {};
   p.step_s = 20.0;
+  EXPECT_THROW(p.validate(), ConfigError);
+  p = {};
+  p.unseen_clear_distance_m = 0.0;
+  EXPECT_THROW(p.validate(), ConfigError);
+  p = {};
+  p.stand_on_clear_distance_m = -1.0;
   EXPECT_THROW(p.validate(), ConfigError);
 }
 

@@ -83,6 +83,16 @@ void expect_stress_circuit_common(const MissionConfig& c) {
   EXPECT_EQ(c.duration_s, 1500.0);
   EXPECT_EQ(c.seed, 1u);
   EXPECT_EQ(c.environment.seed, 1u);
+  // The close-quarters set.
+  EXPECT_EQ(c.safety_guard.clear_distance_m, 4.0);
+  EXPECT_EQ(c.safety_guard.escape_distance_m, 3.0);
+  EXPECT_EQ(c.safety_guard.escape_range_m, 5.0);
+  EXPECT_EQ(c.safety_guard.unseen_clear_distance_m, 2.0);
+  EXPECT_EQ(c.safety_guard.stand_on_clear_distance_m, 3.0);
+  EXPECT_EQ(c.safety_guard.contact_turn_time_constant_s, 4.0);
+  EXPECT_EQ(c.frontseat.brake_base_pct, 13.0);
+  EXPECT_EQ(c.frontseat.brake_pct_per_mps, 26.0);
+  EXPECT_TRUE(c.helm_speed_between_steps);
 
   // Gains and the other parts keep the C++ defaults.
   const behaviours::ConvoyPdParams pd;
@@ -251,6 +261,10 @@ TEST(MissionLoader, EveryFieldLands) {
       "  gust_time_constant_s: 4 air_density_kg_m3: 1.2 }\n"
       "comms { drop_fraction: 0.1 latency_s: 0.2 range_m: 150 critical_range_m: 25 }\n"
       "auction { bid_window_s: 3 rebid_period_s: 1 turn_radius_m: 4 }\n"
+      "safety_guard { enabled: false clear_distance_m: 3.5 escape_distance_m: 2.5\n"
+      "  escape_range_m: 4.5 unseen_clear_distance_m: 1.5 stand_on_clear_distance_m: 2.5\n"
+      "  contact_turn_time_constant_s: 3 }\n"
+      "helm_speed_between_steps: true\n"
       "control_period_s: 0.2 task_time_s: 2 duration_s: 900 seed: 42\n",
       "all.pbtxt");
   EXPECT_EQ(c.name, "all");
@@ -345,6 +359,14 @@ TEST(MissionLoader, EveryFieldLands) {
   EXPECT_EQ(c.auction.bid_window_s, 3.0);
   EXPECT_EQ(c.auction.rebid_period_s, 1.0);
   EXPECT_EQ(c.auction.turn_radius_m, 4.0);
+  EXPECT_FALSE(c.safety_guard.enabled);
+  EXPECT_EQ(c.safety_guard.clear_distance_m, 3.5);
+  EXPECT_EQ(c.safety_guard.escape_distance_m, 2.5);
+  EXPECT_EQ(c.safety_guard.escape_range_m, 4.5);
+  EXPECT_EQ(c.safety_guard.unseen_clear_distance_m, 1.5);
+  EXPECT_EQ(c.safety_guard.stand_on_clear_distance_m, 2.5);
+  EXPECT_EQ(c.safety_guard.contact_turn_time_constant_s, 3.0);
+  EXPECT_TRUE(c.helm_speed_between_steps);
   EXPECT_EQ(c.control_period_s, 0.2);
   EXPECT_EQ(c.task_time_s, 2.0);
   EXPECT_EQ(c.duration_s, 900.0);

@@ -28,6 +28,24 @@ double min_spacing_m(const MissionConfig& m, std::size_t first = 0) {
   return best;
 }
 
+TEST(MissionOptions, AgentParamsCarryTheMissionsGuardHelmAndFrontseat) {
+  MissionConfig m = stress();
+  m.safety_guard.clear_distance_m = 3.5;
+  m.safety_guard.unseen_clear_distance_m = 1.5;
+  m.helm_speed_between_steps = true;
+  m.frontseat.brake_base_pct = 11.0;
+  m.control_period_s = 0.2;
+  const agent::AgentParams p = agent_params_for(m, "deb");
+  EXPECT_EQ(p.name, "deb");
+  EXPECT_EQ(p.safety_guard.clear_distance_m, 3.5);
+  EXPECT_EQ(p.safety_guard.unseen_clear_distance_m, 1.5);
+  EXPECT_TRUE(p.helm_speed_between_steps);
+  EXPECT_EQ(p.frontseat.brake_base_pct, 11.0);
+  EXPECT_EQ(p.frontseat.control_period_s, 0.2);
+  m.helm_speed_between_steps = false;
+  EXPECT_FALSE(agent_params_for(m, "deb").helm_speed_between_steps);
+}
+
 TEST(MissionOptions, ExtraVehiclesJoinTheMissionsOwnAtFiveMetresOrMore) {
   const MissionConfig base = stress();
   MissionOptions o;

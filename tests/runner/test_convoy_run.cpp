@@ -354,9 +354,12 @@ TEST(ConvoyRun, PartitionScenariosCutTheLinksAndTheConvoyComesBack) {
     const char* file;
     double back_within_s;
   };
+  // One cut time each, so the floors sit above a chaotic spread: scripts/regroup_matrix.py
+  // gives the split a median of 35 s over 16 cut times and winds (44.5 s with the 2 m guard),
+  // but this cell 61.5 s (49.5 s).
   for (const Case& c : {Case{"missions/network/partition_follower.pbtxt", 36.0},
                         Case{"missions/network/partition_leader.pbtxt", 25.0},
-                        Case{"missions/network/split_2_3.pbtxt", 55.0}}) {
+                        Case{"missions/network/split_2_3.pbtxt", 70.0}}) {
     SCOPED_TRACE(c.file);
     RunOptions o;
     o.network = network::load_scenario(find_data_file(c.file));
@@ -369,6 +372,22 @@ TEST(ConvoyRun, PartitionScenariosCutTheLinksAndTheConvoyComesBack) {
     EXPECT_LE(*r.rejoins[0].back_after_s, c.back_within_s);
     EXPECT_EQ(r.chain.size(), 5u);
   }
+}
+
+// Every link cut 2 s in every 10 s: a target's reports come late, and where it may have
+// stopped is in the way for a moment each time. The brake is for hulls heard, not for those
+// possible stops: braking for them too left the convoy never all in range (PTIC(all) 0 against
+// 0.51 without the cuts).
+TEST(ConvoyRun, BurstsOfSilenceDoNotBrakeTheConvoy) {
+  const mission::MissionConfig m = stress_circuit(900.0);
+  RunOptions o;
+  const RunResult calm = run_convoy(m, o);
+  o.network = network::load_scenario(find_data_file("missions/network/bursts.pbtxt"));
+  const RunResult bursts = run_convoy(m, o);
+  EXPECT_GT(bursts.bus.link_dropped, 1000u);
+  EXPECT_EQ(bursts.metrics.collisions, 0);
+  EXPECT_GE(bursts.metrics.all_ptic, 0.4 * calm.metrics.all_ptic)
+      << "lossless " << calm.metrics.all_ptic;
 }
 
 // Without a network scenario nothing is cut and no rejoin is reported.

@@ -63,6 +63,7 @@ Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
   params_.safety_guard.pivot_done_deg = params_.frontseat.pivot_done_deg;
   params_.safety_guard.pivot =
       params_.safety_guard.pivot && params_.frontseat.pivot_reverse_pct > 0.0;
+  helm_.set_speed_between_steps(params_.helm_speed_between_steps);
   waypoint_ = helm_.add(std::make_unique<behaviours::BhvWaypoint>("waypoint", params_.waypoint));
   waypoint_->set_run_condition([this] { return role_ == Role::kLeader; });
   convoy_pd_ = helm_.add(
@@ -517,6 +518,8 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   for (const auto& [name, wreck] : lost_) {
     if (wreck.stamp_s >= 0.0) push_possible_stop(wreck, now_s);
   }
+  // The auction's order is the precedence: a vehicle behind this one in the chain gives way.
+  const int own_rank = auction_.rank_of(params_.name);
   for (auto it = contacts_.begin(); it != contacts_.end();) {
     const double silent_s = now_s - it->second.stamp_s;
     if (silent_s > params_.contact_timeout_s) {
@@ -527,6 +530,8 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
     // Silent a while, it may be running on or have stopped: both, until it is lost or heard.
     if (silent_s > params_.contact_silent_s) push_possible_stop(it->second, now_s);
     contact_list_.push_back(it->second);
+    const int rank = auction_.rank_of(it->first);
+    contact_list_.back().gives_way = own_rank >= 0 && rank > own_rank;
     ++it;
   }
   if (role_ == Role::kLeader) {
@@ -591,7 +596,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
                     (blocked && role_ != Role::kReturning);
   snapshot_.guard_pivot = !held && guard.pivot;
   frontseat_.set_pivot(snapshot_.guard_pivot);
-  frontseat_.set_brake(snapshot_.guard_slowed);
+  frontseat_.set_brake(snapshot_.guard_slowed && guard.heard_in_way);
   snapshot_.commanded_course_deg =
       stop && !snapshot_.guard_pivot ? snapshot_.decision.course_deg : guard.course_deg;
   snapshot_.commanded_speed_mps = stop ? 0.0 : guard.speed_mps;

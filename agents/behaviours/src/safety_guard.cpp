@@ -22,6 +22,7 @@ constexpr double kNoCloserSlackM = 0.01;
 struct Moving {
   double x_m, y_m, range_m;
   bool unseen;
+  double scale;  ///< its clear and escape distances are the guard's times this (<= 1)
   std::vector<std::pair<double, double>> track;
 };
 
@@ -125,28 +126,38 @@ class Predictor {
     }
     for (double& d : min_d_) d = std::sqrt(d);
     clear = true;
+    heard_in_way_ = false;
     double closest = kInf;
     for (std::size_t k = 0; k < near_.size(); ++k) {
       const Moving& c = near_[k];
       closest = std::min(closest, min_d_[k]);
-      floor_[k] = std::min(p_.clear_distance_m, c.range_m - kNoCloserSlackM);
+      const double scale = c.scale;
+      const double clear_m = scale * p_.clear_distance_m;
+      const double escape_m = scale * p_.escape_distance_m;
+      const double escape_range_m = scale * p_.escape_range_m;
+      floor_[k] = std::min(clear_m, c.range_m - kNoCloserSlackM);
       if (min_d_[k] >= floor_[k]) continue;
       // The escape's floor rises from escape_distance_m inside the clear distance to the clear
       // distance itself at escape_range_m, so that a step in range never flips the verdict.
-      const double band_m = p_.escape_range_m - p_.clear_distance_m;
-      const double rise =
-          band_m > 0.0 ? std::clamp((c.range_m - p_.clear_distance_m) / band_m, 0.0, 1.0) : 0.0;
-      floor_[k] = p_.escape_distance_m + rise * (p_.clear_distance_m - p_.escape_distance_m);
-      bool escapes = c.range_m < p_.escape_range_m && min_d_[k] >= floor_[k];
+      const double band_m = escape_range_m - clear_m;
+      const double rise = band_m > 0.0 ? std::clamp((c.range_m - clear_m) / band_m, 0.0, 1.0) : 0.0;
+      floor_[k] = escape_m + rise * (clear_m - escape_m);
+      bool escapes = c.range_m < escape_range_m && min_d_[k] >= floor_[k];
       if (escapes && !c.unseen) {  // unseen ones: the turn-away check below instead
         const double end_d = std::hypot(c.track[steps_].first - x, c.track[steps_].second - y);
         escapes = end_d > c.range_m;
       }
-      if (!escapes) clear = false;
+      if (!escapes) {
+        clear = false;
+        if (!c.unseen) heard_in_way_ = true;
+      }
     }
     if (clear && any_unseen_ && !turns_away(x, y, heading)) clear = false;
     return closest;
   }
+
+  /// Whether a hull heard (not only an unseen stop) made the last candidate not clear.
+  bool heard_in_way() const { return heard_in_way_; }
 
  private:
   /// From (x, y, heading) a tightest creep turn one way or the other goes half round keeping
@@ -188,6 +199,7 @@ class Predictor {
   double pivot_decay_;
   double creep_radius_m_;
   bool any_unseen_ = false;
+  bool heard_in_way_ = false;
 };
 
 }  // namespace
@@ -236,7 +248,14 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
     // Out of reach within the horizon whatever either does (and of a turn after it).
     const double reach_m = params.clear_distance_m + (c.unseen ? 2.0 * creep_radius_m : 0.0);
     if (range > reach_m + (top_speed + speed) * params.horizon_s) continue;
-    Moving m{x, y, range, c.unseen, {}};
+    double scale = 1.0;
+    if (c.unseen) scale = std::min(scale, params.unseen_clear_distance_m / params.clear_distance_m);
+    // Abaft the beam: one coming up from behind; one ahead is kept clear of as any other.
+    const double bearing_deg = rad_to_deg(std::atan2(x - nav.x_m, y - nav.y_m));
+    if (c.gives_way && std::abs(wrap_deg_180(bearing_deg - nav.heading_deg)) > 90.0) {
+      scale = std::min(scale, params.stand_on_clear_distance_m / params.clear_distance_m);
+    }
+    Moving m{x, y, range, c.unseen, scale, {}};
     m.track.reserve(static_cast<std::size_t>(steps) + 1);
     m.track.emplace_back(x, y);
     for (int j = 1; j <= steps; ++j) {
@@ -251,6 +270,11 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
   bool clear = false;
   out.predicted_min_separation_m = predictor.closest(course_deg, wanted, clear);
   if (clear) return out;
+  const bool heard = predictor.heard_in_way();
+  const auto result = [heard](GuardResult g) {
+    g.heard_in_way = heard;
+    return g;
+  };
 
   // Slow down on the helm's course.
   double best_speed = wanted;
@@ -273,7 +297,7 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
     if (candidate <= 0.0) break;
   }
   if (clear_speed > params.creep_speed_mps || (clear_speed >= 0.0 && clear_speed >= wanted)) {
-    return {course_deg, clear_speed, clear_speed < speed_mps, false, clear_separation};
+    return result({course_deg, clear_speed, clear_speed < speed_mps, false, clear_separation});
   }
 
   // Only a creep or a stop is clear there: the nearest course that is clear at a useful speed
@@ -288,7 +312,7 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
       for (double v = std::max(wanted, params.creep_speed_mps); v >= params.creep_speed_mps;
            v = v > 2.0 * params.creep_speed_mps ? v / 2.0 : v - params.speed_step_mps) {
         const double separation = predictor.closest(c, v, clear);
-        if (clear) return {c, v, v < speed_mps, true, separation};
+        if (clear) return result({c, v, v < speed_mps, true, separation});
         if (separation > best_separation) {
           best_separation = separation;
           best_course = c;
@@ -310,16 +334,16 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
           GuardResult g{c, params.creep_speed_mps, params.creep_speed_mps < speed_mps, j != 0,
                         separation};
           g.pivot = true;
-          return g;
+          return result(g);
         }
       }
     }
   }
   if (clear_speed >= 0.0) {
-    return {course_deg, clear_speed, clear_speed < speed_mps, false, clear_separation};
+    return result({course_deg, clear_speed, clear_speed < speed_mps, false, clear_separation});
   }
-  return {best_course, best_speed, best_speed < speed_mps, best_course != course_deg,
-          best_separation};
+  return result({best_course, best_speed, best_speed < speed_mps, best_course != course_deg,
+                 best_separation});
 }
 
 }  // namespace convoy::behaviours

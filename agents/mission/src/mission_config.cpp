@@ -92,6 +92,7 @@ void MissionConfig::validate() const {
   environment.validate();
   comms.validate();
   auction.validate();
+  safety_guard.validate();
   require_positive("control_period_s", control_period_s);
   if (control_period_s > 1.0) fail_config("control_period_s", control_period_s, "must be <= 1");
   require_positive("duration_s", duration_s);

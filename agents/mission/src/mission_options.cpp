@@ -116,6 +116,8 @@ agent::AgentParams agent_params_for(const MissionConfig& m, const std::string& n
   p.auction = m.auction;
   p.frontseat = m.frontseat;
   p.frontseat.control_period_s = m.control_period_s;
+  p.safety_guard = m.safety_guard;
+  p.helm_speed_between_steps = m.helm_speed_between_steps;
   for (const auto& v : m.vehicles) {
     if (v.name == name && v.home) p.return_home.home = *v.home;
   }

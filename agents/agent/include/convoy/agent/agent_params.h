@@ -37,6 +37,7 @@ struct AgentParams {
   frontseat::FrontseatParams frontseat;
   ReturnParams return_home;
   behaviours::SafetyGuardParams safety_guard;
+  bool helm_speed_between_steps = false;  ///< helm::Helm::set_speed_between_steps
   /// A convoying follower with |r_e| within this is in range (its status' in_range).
   double in_range_tolerance_m = 4.0;
   double node_report_period_s = 0.5;

@@ -273,6 +273,19 @@ struct SafetyGuardParams {
   double clear_distance_m = 2.0;
   double escape_distance_m = 1.3;
   double escape_range_m = 3.0;
+  /// An unseen contact (a possible stop) goes nowhere, so no margin is kept for where it may
+  /// go: its clear, escape and escape-range distances are the ones above scaled by
+  /// unseen_clear_distance_m / clear_distance_m, at most 1. (With 4 m for every contact, a
+  /// stand-in leader crept up on and stopped short of where its lost leader may have stopped,
+  /// on the route it had to drive: regrouping after a partition took a third longer.)
+  double unseen_clear_distance_m = 2.0;
+  /// A contact that gives way to this vehicle (helm::Contact::gives_way: behind it in the
+  /// convoy's chain) and is abaft the beam keeps clear itself; this vehicle stands on and steps
+  /// in only for a close call: the distances scaled as for an unseen contact, to
+  /// stand_on_clear_distance_m.
+  /// (Turning onto the trail in the start cluster, a vehicle held back for its own joining
+  /// follower fell 10 m further behind.)
+  double stand_on_clear_distance_m = 2.0;
   double horizon_s = 8.0;
   double step_s = 0.25;  ///< prediction step
   /// Own speed in the prediction moves from the current speed to the candidate one with this
@@ -324,6 +337,8 @@ struct SafetyGuardParams {
     v("clear_distance_m", s.clear_distance_m, positive());
     v("escape_distance_m", s.escape_distance_m, positive());
     v("escape_range_m", s.escape_range_m);
+    v("unseen_clear_distance_m", s.unseen_clear_distance_m, positive());
+    v("stand_on_clear_distance_m", s.stand_on_clear_distance_m, positive());
     v("horizon_s", s.horizon_s, positive());
     v("step_s", s.step_s, positive());
     v("speed_time_constant_s", s.speed_time_constant_s, positive());

@@ -31,6 +31,10 @@ struct GuardResult {
   /// Closest predicted approach for the result; +inf with no contact in reach.
   double predicted_min_separation_m = 0.0;
   bool pivot = false;  ///< turn on the spot to course_deg first
+  /// The helm's course and speed were not clear for a hull heard, not only for where a silent
+  /// one may have stopped (the agent brakes only for the former: braking for every possible
+  /// stop of a target whose reports come late cost a lossy convoy its speed).
+  bool heard_in_way = false;
 };
 
 /// A contact's turn rate from its previous report and a new one: the heading change over the

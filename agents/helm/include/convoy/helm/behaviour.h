@@ -31,6 +31,9 @@ struct Contact {
   /// Not a report but where a hull gone silent may have stopped: it will not move out of
   /// anyone's way (the safety guard keeps room to turn away from it).
   bool unseen = false;
+  /// Behind this vehicle in the convoy's chain: it gives way (keeps clear), this one stands
+  /// on (the safety guard keeps less room from it).
+  bool gives_way = false;
 };
 
 /// Everything a behaviour may read on one tick.

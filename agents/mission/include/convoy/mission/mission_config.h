@@ -46,9 +46,11 @@ struct MissionConfig {
   fleet::CommsParams comms;
   auction::AuctionParams auction;
   frontseat::FrontseatParams frontseat;  ///< control_period_s below overrides its own
-  double control_period_s = 0.1;         ///< helm, behaviours and frontseat run at this period
-  double task_time_s = 1.0;              ///< when the ground station posts the waypoint task
-  double duration_s = 1200.0;            ///< hard stop; a run also ends when the leader completes
+  behaviours::SafetyGuardParams safety_guard;
+  bool helm_speed_between_steps = false;  ///< helm::Helm::set_speed_between_steps
+  double control_period_s = 0.1;          ///< helm, behaviours and frontseat run at this period
+  double task_time_s = 1.0;               ///< when the ground station posts the waypoint task
+  double duration_s = 1200.0;             ///< hard stop; a run also ends when the leader completes
   std::uint64_t seed = 1;
   /// Fields of the mission file that only some policies use (filled by the loader).
   std::vector<PolicyScopedField> policy_scoped;
@@ -68,6 +70,8 @@ struct MissionConfig {
     v("comms", s.comms);
     v("auction", s.auction);
     v("frontseat", s.frontseat);
+    v("safety_guard", s.safety_guard);
+    v("helm_speed_between_steps", s.helm_speed_between_steps);
     v("control_period_s", s.control_period_s);
     v("task_time_s", s.task_time_s);
     v("duration_s", s.duration_s);
