@@ -1,5 +1,6 @@
 # Pure frontseat chain (no middleware): heading/speed PID and the Eq. 10 mixer.
 add_library(convoy_frontseat
+  frontseat/src/crab_estimator.cpp
   frontseat/src/scalar_pid.cpp
   frontseat/src/thrust_mixer.cpp
   frontseat/src/frontseat.cpp)

@@ -14,6 +14,7 @@ convoy_test(test_maneuvers hull/test_maneuvers.cpp convoy_maneuvers)
 convoy_test(test_scalar_pid frontseat/test_scalar_pid.cpp convoy_frontseat)
 convoy_test(test_thrust_mixer frontseat/test_thrust_mixer.cpp convoy_frontseat)
 convoy_test(test_frontseat frontseat/test_frontseat.cpp convoy_frontseat)
+convoy_test(test_crab_estimator frontseat/test_crab_estimator.cpp convoy_frontseat)
 
 convoy_test(test_idl_roundtrip idl/test_idl_roundtrip.cpp convoy_idl)
 convoy_test(test_proto_roundtrip idl/test_proto_roundtrip.cpp convoy_proto)

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "convoy/common/angles.h"
+#include "convoy/common/nav_state.h"
 #include "convoy/common/validation.h"
 
 namespace convoy::frontseat {
@@ -251,6 +253,31 @@ TEST(Frontseat, APivotStillStopsOnStaleInputs) {
   fs.set_nav(0.0, 0.0, 0.0);
   fs.set_helm(90.0, 0.0, 0.0);
   EXPECT_EQ(fs.update(5.0).status, FrontseatStatus::kStaleHelm);
+}
+
+// Heading east while the wind sets the hull south at 0.3 m/s: with crab compensation the
+// helm's 90 deg is a course over ground, so the bow is held 14 deg to port of it; without, the
+// frontseat steers 90 as a heading and the track runs off to starboard.
+TEST(Frontseat, SteersTheHelmsCourseLessTheMeasuredCrab) {
+  for (const bool crab_on : {false, true}) {
+    FrontseatParams p = factor_mode();
+    p.crab.time_constant_s = crab_on ? 5.0 : 0.0;
+    Frontseat fs(p);
+    NavState nav;
+    for (int i = 0; i < 600; ++i) {
+      nav.x_m += 1.2 * 0.1;
+      nav.y_m -= 0.3 * 0.1;
+      nav.stamp_s += 0.1;
+      nav.heading_deg = 90.0;
+      nav.speed_mps = std::hypot(1.2, 0.3);
+      fs.set_nav(nav);
+    }
+    fs.set_helm(90.0, 1.2, nav.stamp_s);
+    const FrontseatOutput out = fs.update(nav.stamp_s);
+    const double crab_deg = crab_on ? rad_to_deg(std::atan2(0.3, nav.speed_mps)) : 0.0;
+    EXPECT_NEAR(out.crab_deg, crab_deg, 0.05) << "crab " << crab_on;
+    EXPECT_NEAR(out.rudder_deg, -0.9 * crab_deg, 0.05) << "crab " << crab_on;
+  }
 }
 
 }  // namespace

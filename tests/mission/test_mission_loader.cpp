@@ -93,6 +93,9 @@ void expect_stress_circuit_common(const MissionConfig& c) {
   EXPECT_EQ(c.frontseat.brake_base_pct, 13.0);
   EXPECT_EQ(c.frontseat.brake_pct_per_mps, 26.0);
   EXPECT_TRUE(c.helm_speed_between_steps);
+  // Crab-angle compensation.
+  EXPECT_EQ(c.frontseat.crab.time_constant_s, 10.0);
+  EXPECT_EQ(c.frontseat.crab.max_yaw_rate_degps, 1.5);
 
   // Gains and the other parts keep the C++ defaults.
   const behaviours::ConvoyPdParams pd;
@@ -230,6 +233,32 @@ TEST(MissionLoader, AbsentFieldsKeepTheCppDefaults) {
   EXPECT_EQ(c.duration_s, d.duration_s);
   EXPECT_EQ(c.seed, d.seed);
   EXPECT_EQ(c.vehicles[0].heading_deg, 0.0);
+}
+
+TEST(MissionLoader, FrontseatCrabKeysLand) {
+  const std::string fleet =
+      "name: \"crab\"\n"
+      "vehicle { name: \"a\" x_m: 0 y_m: 0 heading_deg: 0 }\n"
+      "vehicle { name: \"b\" x_m: 5 y_m: 0 heading_deg: 0 }\n"
+      "circuit { x_m: 1 y_m: 1 } circuit { x_m: 20 y_m: 3 }\n";
+  const MissionConfig c = parse_mission(
+      fleet +
+          "frontseat { crab_time_constant_s: 8 crab_max_deg: 25 crab_max_drift_mps: 0.6\n"
+          "  crab_min_speed_mps: 0.5 crab_max_yaw_rate_degps: 2 }\n",
+      "crab.pbtxt");
+  EXPECT_EQ(c.frontseat.crab.time_constant_s, 8.0);
+  EXPECT_EQ(c.frontseat.crab.max_crab_deg, 25.0);
+  EXPECT_EQ(c.frontseat.crab.max_drift_mps, 0.6);
+  EXPECT_EQ(c.frontseat.crab.min_speed_mps, 0.5);
+  EXPECT_EQ(c.frontseat.crab.max_yaw_rate_degps, 2.0);
+  try {
+    parse_mission(fleet + "frontseat { crab_time_constant_s: -1 }\n", "crab.pbtxt");
+    FAIL() << "accepted a negative crab time constant";
+  } catch (const MissionError& e) {
+    EXPECT_NE(std::string(e.what()).find("crab.pbtxt:5: frontseat.crab_time_constant_s = -1"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(MissionLoader, EveryFieldLands) {

@@ -600,7 +600,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   snapshot_.commanded_course_deg =
       stop && !snapshot_.guard_pivot ? snapshot_.decision.course_deg : guard.course_deg;
   snapshot_.commanded_speed_mps = stop ? 0.0 : guard.speed_mps;
-  frontseat_.set_nav(nav.heading_deg, nav.speed_mps, nav.stamp_s);
+  frontseat_.set_nav(nav);
   frontseat_.set_helm(snapshot_.commanded_course_deg, snapshot_.commanded_speed_mps, now_s);
   snapshot_.frontseat = frontseat_.update(now_s);
   return snapshot_.frontseat.thrusters;

@@ -35,7 +35,10 @@ void FrontseatParams::validate() const {
 }
 
 Frontseat::Frontseat(const FrontseatParams& params)
-    : params_(params), heading_pid_(params.heading_pid), speed_pid_(params.speed_pid) {
+    : params_(params),
+      heading_pid_(params.heading_pid),
+      speed_pid_(params.speed_pid),
+      crab_(params.crab) {
   params_.validate();
 }
 
@@ -60,6 +63,11 @@ void Frontseat::set_nav(double heading_deg, double speed_mps, double stamp_s) {
   nav_stamp_s_ = stamp_s;
 }
 
+void Frontseat::set_nav(const NavState& nav) {
+  crab_.update(nav);
+  set_nav(nav.heading_deg, nav.speed_mps, nav.stamp_s);
+}
+
 FrontseatOutput Frontseat::stop(FrontseatStatus status) {
   thrust_pct_ = 0.0;
   heading_pid_.reset();
@@ -74,7 +82,8 @@ FrontseatOutput Frontseat::update(double now_s) {
   if (!have_nav_) return stop(FrontseatStatus::kNoNav);
   if (now_s - helm_stamp_s_ > params_.stale_timeout_s) return stop(FrontseatStatus::kStaleHelm);
   if (now_s - nav_stamp_s_ > params_.stale_timeout_s) return stop(FrontseatStatus::kStaleNav);
-  const double heading_error_deg = wrap_deg_180(desired_heading_deg_ - heading_deg_);
+  const double crab_deg = crab_.crab_deg(desired_heading_deg_, speed_mps_);
+  const double heading_error_deg = wrap_deg_180(desired_heading_deg_ - crab_deg - heading_deg_);
   if (pivot_ && params_.pivot_reverse_pct > 0.0 &&
       std::abs(heading_error_deg) > params_.pivot_done_deg) {
     FrontseatOutput out = stop(FrontseatStatus::kActive);  // the loops start afresh after it
@@ -111,6 +120,7 @@ FrontseatOutput Frontseat::update(double now_s) {
     out.mix = std::clamp(out.rudder_deg / params_.full_mix_rudder_deg, -1.0, 1.0);
   }
   out.thrusters = mix_thrust(out.thrust_pct, out.mix);
+  out.crab_deg = crab_deg;
   return out;
 }
 

@@ -155,6 +155,7 @@ void record_decisions(double t_s, const std::vector<std::unique_ptr<agent::Agent
     d.helm_speed_mps = sn.decision.speed_mps;
     d.commanded_course_deg = sn.commanded_course_deg;
     d.commanded_speed_mps = sn.commanded_speed_mps;
+    d.crab_deg = sn.frontseat.crab_deg;
     d.guard_slowed = sn.guard_slowed;
     d.guard_turned = sn.guard_turned;
     d.guard_pivot = sn.guard_pivot;

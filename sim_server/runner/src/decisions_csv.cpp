@@ -38,17 +38,17 @@ void write_decisions_csv(const std::filesystem::path& dir, const RunResult& r) {
     out.print(
         "t_s,vehicle,role,activity,halted,target,rank,follow_valid,queue_length,range_along_m,"
         "range_error_m,convoy_course_deg,convoy_speed_mps,helm_course_deg,helm_speed_mps,"
-        "commanded_course_deg,commanded_speed_mps,guard,objectives,all_stop_reason,follower\n");
+        "commanded_course_deg,commanded_speed_mps,guard,objectives,all_stop_reason,follower,crab_deg\n");
     for (const DecisionSample& d : r.decisions) {
       out.print(
           "{:.2f},{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.1f},{:.2f},{:.1f},{:.2f},{:.1f},{:.2f},{"
           "},{},"
-          "{},{}\n",
+          "{},{},{:.1f}\n",
           d.t_s, d.vehicle, agent::to_string(d.role), fleet::to_string(d.activity),
           d.halted ? 1 : 0, d.target, d.rank, d.follow_valid ? 1 : 0, d.queue_length,
           d.range_along_m, d.range_error_m, d.convoy_course_deg, d.convoy_speed_mps,
           d.helm_course_deg, d.helm_speed_mps, d.commanded_course_deg, d.commanded_speed_mps,
-          guard_column(d), d.objectives, csv_field(d.all_stop_reason), d.follower);
+          guard_column(d), d.objectives, csv_field(d.all_stop_reason), d.follower, d.crab_deg);
     }
   }
 }

@@ -2,7 +2,9 @@
 // The frontseat chain between the helm and the thrusters, with the semantics of the paper's
 // pMarinePID + im300 (convoy-facts section 7):
 //
-//   rudder  = PID_heading(wrap180(desired - current heading)), clipped to +-max_rudder_deg
+//   rudder  = PID_heading(wrap180(desired - crab - current heading)), clipped to +-max_rudder_deg
+//             (crab: the measured drift angle, CrabEstimator, 0 unless crab is configured;
+//             the helm's heading is then a course over ground)
 //             (with heading_derivative_on_measurement, kd acts on -d(heading)/dt instead)
 //   thrust  = speed x speed_factor                       (SpeedMode::kSpeedFactor), or
 //             last thrust + PID_speed(desired - current)  (SpeedMode::kIncrementalPid)
@@ -15,6 +17,7 @@
 // All times are sim seconds supplied by the caller; the incremental speed gains act per call,
 // as in MOOS, so call update() at the configured control period.
 
+#include "convoy/frontseat/crab_estimator.h"
 #include "convoy/frontseat/scalar_pid.h"
 #include "convoy/frontseat/thrust_mixer.h"
 
@@ -76,6 +79,8 @@ struct FrontseatParams {
   /// braking; the M300's values are kM300BrakeBasePct and kM300BrakePctPerMps.
   double brake_base_pct = 0.0;
   double brake_pct_per_mps = 0.0;
+  /// Crab-angle compensation (CrabEstimator, fed by set_nav(const NavState&)): off by default.
+  CrabParams crab;
   double stale_timeout_s = 2.0;
   double control_period_s = 0.1;  ///< the rate update() is meant to be called at
 
@@ -95,6 +100,7 @@ struct FrontseatParams {
     v("pivot_done_deg", s.pivot_done_deg, in_range(1.0, 90.0));
     v("brake_base_pct", s.brake_base_pct, in_range(0.0, 100.0));
     v("brake_pct_per_mps", s.brake_pct_per_mps, non_negative());
+    v("crab", s.crab);
     v("stale_timeout_s", s.stale_timeout_s, positive());
     v("control_period_s", s.control_period_s, positive());
   }
@@ -111,6 +117,7 @@ struct FrontseatOutput {
   double mix = 0.0;  ///< m in [-1, 1]
   ThrusterPair thrusters;
   FrontseatStatus status = FrontseatStatus::kNoHelm;
+  double crab_deg = 0.0;  ///< the crab angle allowed for (0 when off)
 };
 
 class Frontseat {
@@ -119,6 +126,8 @@ class Frontseat {
 
   void set_helm(double desired_heading_deg, double desired_speed_mps, double stamp_s);
   void set_nav(double heading_deg, double speed_mps, double stamp_s);
+  /// As above, and the fix (position, yaw rate) also feeds the crab estimate.
+  void set_nav(const NavState& nav);
   /// While on, update() turns the hull on the spot towards the helm's heading (whatever the
   /// helm's speed) until within pivot_done_deg, then drives as usual.
   void set_pivot(bool on) { pivot_ = on; }
@@ -129,6 +138,7 @@ class Frontseat {
   FrontseatOutput update(double now_s);
 
   const FrontseatParams& params() const { return params_; }
+  const CrabEstimator& crab() const { return crab_; }
 
  private:
   FrontseatOutput stop(FrontseatStatus status);
@@ -136,6 +146,7 @@ class Frontseat {
   FrontseatParams params_;
   ScalarPid heading_pid_;
   ScalarPid speed_pid_;
+  CrabEstimator crab_;
   bool have_helm_ = false;
   bool have_nav_ = false;
   double desired_heading_deg_ = 0.0;
