@@ -18,7 +18,9 @@ void starboard_axis(double heading_deg, double& east, double& north) {
 
 }  // namespace
 
-void CrabParams::validate(const char* prefix) const { check_fields(prefix, *this); }
+void CrabParams::validate(const char* prefix) const {
+  check_fields(prefix, *this);
+}
 
 CrabEstimator::CrabEstimator(const CrabParams& params) : params_(params) {
   params_.validate("frontseat.crab");
@@ -53,8 +55,8 @@ void CrabEstimator::update(const NavState& nav) {
   }
   double s_east = 0.0;
   double s_north = 0.0;
-  starboard_axis(from.heading_deg + 0.5 * wrap_deg_180(nav.heading_deg - from.heading_deg),
-                 s_east, s_north);
+  starboard_axis(from.heading_deg + 0.5 * wrap_deg_180(nav.heading_deg - from.heading_deg), s_east,
+                 s_north);
   const double sway_mps = (dx_m * s_east + dy_m * s_north) / dt_s;
   const double error_mps = sway_mps - (drift_east_mps_ * s_east + drift_north_mps_ * s_north);
   const double gain = std::min(1.0, dt_s / params_.time_constant_s);

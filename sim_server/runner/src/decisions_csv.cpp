@@ -38,7 +38,8 @@ void write_decisions_csv(const std::filesystem::path& dir, const RunResult& r) {
     out.print(
         "t_s,vehicle,role,activity,halted,target,rank,follow_valid,queue_length,range_along_m,"
         "range_error_m,convoy_course_deg,convoy_speed_mps,helm_course_deg,helm_speed_mps,"
-        "commanded_course_deg,commanded_speed_mps,guard,objectives,all_stop_reason,follower,crab_deg\n");
+        "commanded_course_deg,commanded_speed_mps,guard,objectives,all_stop_reason,follower,crab_"
+        "deg\n");
     for (const DecisionSample& d : r.decisions) {
       out.print(
           "{:.2f},{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.1f},{:.2f},{:.1f},{:.2f},{:.1f},{:.2f},{"

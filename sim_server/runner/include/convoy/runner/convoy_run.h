@@ -83,7 +83,7 @@ struct DecisionSample {
   double helm_speed_mps = 0.0;
   double commanded_course_deg = 0.0;  ///< what went to the frontseat (safety guard, stops)
   double commanded_speed_mps = 0.0;
-  double crab_deg = 0.0;  ///< the frontseat's crab allowance
+  double crab_deg = 0.0;        ///< the frontseat's crab allowance
   bool guard_slowed = false;    ///< the safety guard slowed the helm's speed
   bool guard_turned = false;    ///< ... or turned to another course
   bool guard_pivot = false;     ///< ... turning on the spot to it first
