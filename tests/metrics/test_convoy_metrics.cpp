@@ -163,6 +163,31 @@ TEST(ConvoyMetrics, LaggingFollowersAreNeverInRange) {
   EXPECT_EQ(m.followers[0].string_stability_ratio, 1.0);
   EXPECT_NEAR(m.followers[1].string_stability_ratio, 2.0, 1e-12);
   EXPECT_EQ(m.all_ptic, 0.0);
+  // Never all in range at once: no formed convoy to be string-stable.
+  EXPECT_FALSE(m.formed_s.has_value());
+  EXPECT_EQ(m.followers[0].formed_max_abs_range_error_m, 0.0);
+  EXPECT_EQ(m.followers[0].formed_string_stability_ratio, 1.0);
+  EXPECT_EQ(m.followers[1].formed_string_stability_ratio, kInf);
+}
+
+// Formation's errors are the join, not the running convoy's string stability: follower 2
+// joins 20 m behind its slot (ratio 20 / 6 over the whole run), then both hold, follower 2
+// closer than follower 1 (0.5 once formed).
+TEST(ConvoyMetrics, StringStabilityOnceFormedLeavesTheJoinOut) {
+  const auto lag1 = [](int i) { return i < 10 ? 6.0 : 2.0; };
+  const auto lag2 = [](int i) { return i < 10 ? 20.0 : 1.0; };
+  const std::vector<VehicleTrack> convoy = {
+      east_track("lead", 40, [](int i) { return i; }),
+      east_track("f1", 40, [&](int i) { return i - 7.0 - lag1(i); }),
+      east_track("f2", 40, [&](int i) { return i - 14.0 - lag1(i) - lag2(i); })};
+  const ConvoyMetrics m = compute_convoy_metrics(convoy, {});
+  ASSERT_TRUE(m.formed_s.has_value());
+  EXPECT_DOUBLE_EQ(*m.formed_s, 10.0);
+  EXPECT_NEAR(m.followers[1].string_stability_ratio, 20.0 / 6.0, 1e-9);
+  EXPECT_NEAR(m.followers[0].formed_max_abs_range_error_m, 2.0, 1e-9);
+  EXPECT_NEAR(m.followers[1].formed_max_abs_range_error_m, 1.0, 1e-9);
+  EXPECT_EQ(m.followers[0].formed_string_stability_ratio, 1.0);
+  EXPECT_NEAR(m.followers[1].formed_string_stability_ratio, 0.5, 1e-9);
 }
 
 TEST(ConvoyMetrics, InRangePartOfTheTime) {

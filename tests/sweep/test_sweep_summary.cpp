@@ -78,6 +78,29 @@ TEST(SweepSummary, CountsCollisionsNearMissesAndBinsSeparation) {
   EXPECT_EQ(pd.worst_separation, (std::vector<std::size_t>{5, 3, 2}));
   EXPECT_EQ(s[1].cells, 1u);
   EXPECT_EQ(s[1].near_misses, 0u);
+  EXPECT_EQ(pd.max_formed_string_ratio.n, 4u);
+}
+
+// The string ratio once formed: the worst over the cells that formed, and a count of those that
+// never had every follower in range at once.
+TEST(SweepReport, GivesTheFormedStringRatioAndCountsConvoysThatNeverFormed) {
+  std::vector<CellResult> results = {result(Policy::kPdPsc, 1, 0.8, 4.5),
+                                     result(Policy::kPdPsc, 2, 0.0, 4.0),
+                                     result(Policy::kPdPsc, 3, 0.7, 4.0)};
+  results[0].max_formed_string_ratio = 1.4;
+  results[1].max_formed_string_ratio = std::numeric_limits<double>::infinity();
+  results[2].max_formed_string_ratio = 0.9;
+  Matrix m;
+  m.name = "t";
+  m.mission_path = "missions/stress_circuit.pbtxt";
+  m.circuits = {{"stress", {}}};
+  m.agents = {5};
+  m.policies = {Policy::kPdPsc};
+  const std::vector<PolicySummary> s = summarize(results, 3);
+  EXPECT_DOUBLE_EQ(s[0].max_formed_string_ratio.max, 1.4);
+  EXPECT_EQ(s[0].max_formed_string_ratio.non_finite, 1u);
+  const std::string md = report_markdown(m, results, s);
+  EXPECT_NE(md.find("| 1.40 (1 never all in range) |"), std::string::npos) << md;
 }
 
 TEST(SweepReport, NamesEveryPolicyAndTheWorstCellsWithTheirCommands) {

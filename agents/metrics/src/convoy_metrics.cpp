@@ -283,6 +283,7 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
     out.times_s.push_back(t_s);
     out.all_in_range.push_back(all_in);
     if (all_in) ++all_in_range_count;
+    if (all_in && !out.formed_s) out.formed_s = t_s;
   }
 
   SeparationSummary sep = separation_of(convoy_order, params.collision_distance_m);
@@ -309,6 +310,19 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
     m.max_abs_range_error_m = max_abs_re[f];
     m.mean_abs_speed_error_mps = sum_abs_ue[f] / n;
     m.string_stability_ratio = k == 1 ? 1.0 : guarded_ratio(max_abs_re[f], max_abs_re[f - 1]);
+    if (out.formed_s) {
+      for (std::size_t i = 0; i < samples; ++i) {
+        if (out.times_s[i] < *out.formed_s) continue;
+        m.formed_max_abs_range_error_m =
+            std::max(m.formed_max_abs_range_error_m, std::abs(out.series[f][i].range_error_m));
+      }
+    }
+    if (k >= 2) {
+      m.formed_string_stability_ratio =
+          out.formed_s ? guarded_ratio(m.formed_max_abs_range_error_m,
+                                       out.followers[f - 1].formed_max_abs_range_error_m)
+                       : std::numeric_limits<double>::infinity();
+    }
     out.all_I_s += m.I_s;
     out.all_I_t += m.I_t;
     out.followers.push_back(std::move(m));

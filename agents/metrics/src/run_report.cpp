@@ -36,15 +36,18 @@ nlohmann::json run_to_json(const RunResult& r) {
   const auto& m = r.metrics;
   nlohmann::json per_agent = nlohmann::json::array();
   for (const auto& f : m.followers) {
-    per_agent.push_back({{"k", f.k},
-                         {"name", f.name},
-                         {"I_s", json_number(f.I_s)},
-                         {"I_t", json_number(f.I_t)},
-                         {"ptic", json_number(f.ptic)},
-                         {"mean_abs_range_error_m", json_number(f.mean_abs_range_error_m)},
-                         {"max_abs_range_error_m", json_number(f.max_abs_range_error_m)},
-                         {"mean_abs_speed_error_mps", json_number(f.mean_abs_speed_error_mps)},
-                         {"string_stability_ratio", json_number(f.string_stability_ratio)}});
+    per_agent.push_back(
+        {{"k", f.k},
+         {"name", f.name},
+         {"I_s", json_number(f.I_s)},
+         {"I_t", json_number(f.I_t)},
+         {"ptic", json_number(f.ptic)},
+         {"mean_abs_range_error_m", json_number(f.mean_abs_range_error_m)},
+         {"max_abs_range_error_m", json_number(f.max_abs_range_error_m)},
+         {"mean_abs_speed_error_mps", json_number(f.mean_abs_speed_error_mps)},
+         {"string_stability_ratio", json_number(f.string_stability_ratio)},
+         {"formed_max_abs_range_error_m", json_number(f.formed_max_abs_range_error_m)},
+         {"formed_string_stability_ratio", json_number(f.formed_string_stability_ratio)}});
   }
   nlohmann::json collision_events = nlohmann::json::array();
   for (const auto& e : m.collision_events) {
@@ -60,7 +63,8 @@ nlohmann::json run_to_json(const RunResult& r) {
           {"all",
            {{"I_s", json_number(m.all_I_s)},
             {"I_t", json_number(m.all_I_t)},
-            {"ptic", json_number(m.all_ptic)}}},
+            {"ptic", json_number(m.all_ptic)},
+            {"formed_s", m.formed_s ? nlohmann::json(*m.formed_s) : nlohmann::json(nullptr)}}},
           {"per_agent", per_agent},
           {"min_separation_m", json_number(m.min_separation_m)},
           {"collisions", m.collisions},
@@ -90,6 +94,12 @@ void print_run_table(const RunResult& r) {
   for (const auto& f : m.followers) fmt::print(" {:.2f}", f.mean_abs_range_error_m);
   fmt::print("   max |r_e| (m) ");
   for (const auto& f : m.followers) fmt::print(" {:.1f}", f.max_abs_range_error_m);
+  if (m.formed_s) {
+    fmt::print("\nformed (all in range) at {:.1f} s; from then on max |r_e| (m) ", *m.formed_s);
+    for (const auto& f : m.followers) fmt::print(" {:.1f}", f.formed_max_abs_range_error_m);
+  } else {
+    fmt::print("\nnever all in range at once");
+  }
   fmt::print(
       "\nmin separation {:.2f} m, collisions (< 1 m) {}, {:.0f} sim s in {:.2f} wall s "
       "({:.0f}x real time)\n\n",

@@ -44,6 +44,13 @@ std::string bin_label(std::size_t bin) {
   return fmt::format("{:g}-{:g} m", kSeparationBinEdgesM[bin - 1], kSeparationBinEdgesM[bin]);
 }
 
+// The worst ratio over the cells whose convoy formed, and how many never did.
+std::string formed_ratio_text(const Stats& s) {
+  std::string text = s.n > 0 ? fmt::format("{:.2f}", s.max) : std::string("-");
+  if (s.non_finite > 0) text += fmt::format(" ({} never all in range)", s.non_finite);
+  return text;
+}
+
 std::string cell_line(const Matrix& m, const CellResult& r) {
   if (!r.error.empty()) return fmt::format("`{}`: failed: {}", cell_label(m, r.cell), r.error);
   return fmt::format(
@@ -89,6 +96,7 @@ nlohmann::json report_json(const Matrix& m, const std::vector<CellResult>& resul
                        {"I_t", stats_json(s.I_t)},
                        {"min_separation_m", stats_json(s.min_separation_m)},
                        {"max_string_ratio", stats_json(s.max_string_ratio)},
+                       {"max_formed_string_ratio", stats_json(s.max_formed_string_ratio)},
                        {"collisions", s.collisions},
                        {"cells_with_collision", s.cells_with_collision},
                        {"near_misses", s.near_misses},
@@ -117,6 +125,7 @@ nlohmann::json report_json(const Matrix& m, const std::vector<CellResult>& resul
       c["min_separation_t_s"] = r.min_separation_t_s;
       c["closest_pair"] = r.closest_pair;
       c["max_string_ratio"] = metrics::json_number(r.max_string_ratio);
+      c["max_formed_string_ratio"] = metrics::json_number(r.max_formed_string_ratio);
       c["wall_s"] = r.wall_s;
     }
     cells.push_back(std::move(c));
@@ -141,16 +150,17 @@ std::string report_markdown(const Matrix& m, const std::vector<CellResult>& resu
   md +=
       "| policy | cells | failed | not formed | PTIC(all) mean | min | p5 | p50 | p95 | I_s mean | "
       "I_s p5 | I_t mean | collisions (cells) | near misses < 2 m | min sep min | p5 | p50 | "
-      "worst string ratio |\n";
-  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "worst string ratio | formed: worst string ratio |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const PolicySummary& s : summaries) {
     md += fmt::format(
         "| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | "
-        "{:.3f} | {} ({}) | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n",
+        "{:.3f} | {} ({}) | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {} |\n",
         behaviours::to_string(s.policy), s.cells, s.failed, s.not_formed, s.ptic_all.mean,
         s.ptic_all.min, s.ptic_all.p5, s.ptic_all.p50, s.ptic_all.p95, s.I_s.mean, s.I_s.p5,
         s.I_t.mean, s.collisions, s.cells_with_collision, s.near_misses, s.min_separation_m.min,
-        s.min_separation_m.p5, s.min_separation_m.p50, s.max_string_ratio.max);
+        s.min_separation_m.p5, s.min_separation_m.p50, s.max_string_ratio.max,
+        formed_ratio_text(s.max_formed_string_ratio));
   }
 
   md += "\nMinimum separation per cell (cells per bin):\n\n| policy |";

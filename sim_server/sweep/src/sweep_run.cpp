@@ -32,8 +32,12 @@ CellResult run_cell(const Matrix& m, const mission::MissionConfig& base, const C
     out.min_separation_t_s = r.metrics.min_separation_t_s;
     out.closest_pair = r.metrics.closest_a + "-" + r.metrics.closest_b;
     out.max_string_ratio = 1.0;
+    out.max_formed_string_ratio = 1.0;
     for (const auto& f : r.metrics.followers) {
-      if (f.k >= 2) out.max_string_ratio = std::max(out.max_string_ratio, f.string_stability_ratio);
+      if (f.k < 2) continue;
+      out.max_string_ratio = std::max(out.max_string_ratio, f.string_stability_ratio);
+      out.max_formed_string_ratio =
+          std::max(out.max_formed_string_ratio, f.formed_string_stability_ratio);
     }
     out.wall_s = r.wall_seconds;
   } catch (const std::exception& e) {

@@ -61,7 +61,7 @@ std::vector<PolicySummary> summarize(const std::vector<CellResult>& results, std
     s.policy = p;
     s.separation_histogram.assign(std::size(kSeparationBinEdgesM) + 1, 0);
     std::vector<std::size_t> members;
-    std::vector<double> ptic, is, it, sep, ratio;
+    std::vector<double> ptic, is, it, sep, ratio, formed_ratio;
     for (std::size_t i = 0; i < results.size(); ++i) {
       const CellResult& r = results[i];
       if (r.cell.policy != p) continue;
@@ -77,6 +77,7 @@ std::vector<PolicySummary> summarize(const std::vector<CellResult>& results, std
       it.push_back(r.I_t);
       sep.push_back(r.min_separation_m);
       ratio.push_back(r.max_string_ratio);
+      formed_ratio.push_back(r.max_formed_string_ratio);
       s.collisions += r.collisions;
       if (r.collisions > 0) ++s.cells_with_collision;
       if (r.min_separation_m < kNearMissM) ++s.near_misses;
@@ -92,6 +93,7 @@ std::vector<PolicySummary> summarize(const std::vector<CellResult>& results, std
     s.I_t = stats_of(it);
     s.min_separation_m = stats_of(sep);
     s.max_string_ratio = stats_of(ratio);
+    s.max_formed_string_ratio = stats_of(formed_ratio);
     s.worst_ptic = lowest(results, members, worst, &CellResult::ptic_all);
     s.worst_separation = lowest(results, members, worst, &CellResult::min_separation_m);
     out.push_back(std::move(s));

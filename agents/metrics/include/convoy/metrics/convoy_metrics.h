@@ -36,6 +36,7 @@
 // (previous follower's max |r_e| = 0) are 1 when the numerator is <= 0 too (nothing to do,
 // nothing done), and +infinity otherwise.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,10 @@ struct FollowerMetrics {
   double mean_abs_speed_error_mps = 0.0;
   /// max|r_e| of follower k over that of follower k-1; 1 for k = 1.
   double string_stability_ratio = 1.0;
+  /// The same two from ConvoyMetrics::formed_s on (the running convoy, formation left out):
+  /// 0 and, for k >= 2, +infinity when the convoy never formed.
+  double formed_max_abs_range_error_m = 0.0;
+  double formed_string_stability_ratio = 1.0;
   double path_length_m = 0.0;  ///< L_k
 };
 
@@ -125,7 +130,10 @@ struct ConvoyMetrics {
   std::vector<FollowerMetrics> followers;  ///< followers[k-1] is follower k
   double all_I_s = 0.0;                    ///< mean of the followers' I_s
   double all_I_t = 0.0;                    ///< mean of the followers' I_t
-  double all_ptic = 0.0;             ///< fraction of samples with every follower in range at once
+  double all_ptic = 0.0;  ///< fraction of samples with every follower in range at once
+  /// When the convoy formed: the first sample with every follower in range at once (none when
+  /// that never happened).
+  std::optional<double> formed_s;
   double min_separation_m = 0.0;     ///< closest any two vehicles came, leader included
   double min_separation_t_s = 0.0;   ///< when
   std::string closest_a, closest_b;  ///< who, a before b in convoy order

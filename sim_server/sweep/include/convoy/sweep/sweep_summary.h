@@ -27,6 +27,8 @@ struct CellResult {
   double min_separation_t_s = 0.0;  ///< when, sim s
   std::string closest_pair;         ///< "a-b"
   double max_string_ratio = 0.0;    ///< worst string stability ratio over k >= 2
+  /// The same once the convoy has formed (FollowerMetrics::formed_string_stability_ratio).
+  double max_formed_string_ratio = 0.0;
   double wall_s = 0.0;
 };
 
@@ -46,7 +48,7 @@ struct PolicySummary {
   std::size_t cells = 0;
   std::size_t failed = 0;  ///< runs that threw
   std::size_t not_formed = 0;
-  Stats ptic_all, I_s, I_t, min_separation_m, max_string_ratio;
+  Stats ptic_all, I_s, I_t, min_separation_m, max_string_ratio, max_formed_string_ratio;
   int collisions = 0;  ///< summed over cells
   std::size_t cells_with_collision = 0;
   std::size_t near_misses = 0;                    ///< cells whose minimum separation < kNearMissM
