@@ -148,6 +148,20 @@ TEST(CrabEstimator, CrabAndDriftAreCapped) {
   EXPECT_DOUBLE_EQ(crab.crab_deg(270.0, 1.2), -20.0);
 }
 
+// Calm water: the skid out of slow turns leaves a few hundredths of a m/s in the estimate,
+// which must not steer the hull. Between min_drift_mps and full_drift_mps the crab ramps in.
+TEST(CrabEstimator, ASmallDriftIsNotAllowedForAndALargerOneRampsIn) {
+  const auto crab_after = [](double drift_mps) {
+    CrabEstimator crab(on(5.0));
+    NavState nav;
+    drive(crab, nav, 90.0, 1.2, 0.0, -drift_mps, 60.0);
+    return crab.crab_deg(90.0, 1.2);
+  };
+  EXPECT_EQ(crab_after(0.07), 0.0);  // under min_drift_mps (0.1)
+  EXPECT_NEAR(crab_after(0.125), 0.5 * expected_crab_deg(0.125, 1.2), 0.05);  // half way
+  EXPECT_NEAR(crab_after(0.2), expected_crab_deg(0.2, 1.2), 0.05);            // over full_drift_mps
+}
+
 TEST(CrabEstimator, RejectsBadParameters) {
   CrabParams p = on();
   p.time_constant_s = -1.0;
@@ -164,6 +178,15 @@ TEST(CrabEstimator, RejectsBadParameters) {
   p = on();
   p.max_crab_deg = 75.0;
   EXPECT_THROW(CrabEstimator{p}, ConfigError);
+  p = on();
+  p.full_drift_mps = p.min_drift_mps;
+  try {
+    CrabEstimator crab(p);
+    FAIL() << "accepted an empty ramp";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("frontseat.crab.full_drift_mps"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

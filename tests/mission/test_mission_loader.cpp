@@ -244,13 +244,16 @@ TEST(MissionLoader, FrontseatCrabKeysLand) {
   const MissionConfig c = parse_mission(
       fleet +
           "frontseat { crab_time_constant_s: 8 crab_max_deg: 25 crab_max_drift_mps: 0.6\n"
-          "  crab_min_speed_mps: 0.5 crab_max_yaw_rate_degps: 2 }\n",
+          "  crab_min_speed_mps: 0.5 crab_max_yaw_rate_degps: 2 crab_min_drift_mps: 0.05\n"
+          "  crab_full_drift_mps: 0.2 }\n",
       "crab.pbtxt");
   EXPECT_EQ(c.frontseat.crab.time_constant_s, 8.0);
   EXPECT_EQ(c.frontseat.crab.max_crab_deg, 25.0);
   EXPECT_EQ(c.frontseat.crab.max_drift_mps, 0.6);
   EXPECT_EQ(c.frontseat.crab.min_speed_mps, 0.5);
   EXPECT_EQ(c.frontseat.crab.max_yaw_rate_degps, 2.0);
+  EXPECT_EQ(c.frontseat.crab.min_drift_mps, 0.05);
+  EXPECT_EQ(c.frontseat.crab.full_drift_mps, 0.2);
   try {
     parse_mission(fleet + "frontseat { crab_time_constant_s: -1 }\n", "crab.pbtxt");
     FAIL() << "accepted a negative crab time constant";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "convoy/common/angles.h"
 #include "convoy/common/validation.h"
@@ -20,6 +21,10 @@ void starboard_axis(double heading_deg, double& east, double& north) {
 
 void CrabParams::validate(const char* prefix) const {
   check_fields(prefix, *this);
+  if (!(full_drift_mps > min_drift_mps)) {
+    fail_config(std::string(prefix) + ".full_drift_mps", full_drift_mps,
+                "must be above " + std::string(prefix) + ".min_drift_mps");
+  }
 }
 
 CrabEstimator::CrabEstimator(const CrabParams& params) : params_(params) {
@@ -74,7 +79,11 @@ double CrabEstimator::crab_deg(double course_deg, double speed_mps) const {
   double s_east = 0.0;
   double s_north = 0.0;
   starboard_axis(course_deg, s_east, s_north);
-  const double sway_mps = drift_east_mps_ * s_east + drift_north_mps_ * s_north;
+  const double drift_mps = std::hypot(drift_east_mps_, drift_north_mps_);
+  const double engaged = std::clamp(
+      (drift_mps - params_.min_drift_mps) / (params_.full_drift_mps - params_.min_drift_mps), 0.0,
+      1.0);
+  const double sway_mps = engaged * (drift_east_mps_ * s_east + drift_north_mps_ * s_north);
   const double crab = rad_to_deg(std::atan2(sway_mps, std::max(speed_mps, params_.min_speed_mps)));
   return std::clamp(crab, -params_.max_crab_deg, params_.max_crab_deg);
 }

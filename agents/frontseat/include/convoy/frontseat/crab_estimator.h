@@ -20,6 +20,12 @@
 // turning hull skids, which is not drift). Fixes that do not advance in
 // time or move less than min_step_m are skipped (the angle of a tiny step is noise); |D| is
 // capped at max_drift_mps. time_constant_s = 0 turns it off (crab 0): pMarinePID's behaviour.
+//
+// A drift under min_drift_mps is not allowed for, and one over full_drift_mps wholly, with a
+// linear ramp between: in calm water the estimate picks up the skid out of slow turns (up to
+// 0.07 m/s, 3.5 deg), which is not drift, and steering against it only perturbs the convoy
+// (a leader's partition over DDS healed in 11-12 s without, up to 90 s with it). 6 m/s of wind
+// gives 0.3 m/s.
 
 #include "convoy/common/nav_state.h"
 #include "convoy/common/param_fields.h"
@@ -30,6 +36,8 @@ struct CrabParams {
   double time_constant_s = 0.0;  ///< 0: off
   double max_crab_deg = 30.0;
   double max_drift_mps = 1.0;
+  double min_drift_mps = 0.1;    ///< below: no crab
+  double full_drift_mps = 0.15;  ///< above: the whole crab
   double min_speed_mps = 0.4;
   double max_yaw_rate_degps = 3.0;
   double min_step_m = 0.02;
@@ -39,11 +47,14 @@ struct CrabParams {
     v("time_constant_s", s.time_constant_s, non_negative());
     v("max_crab_deg", s.max_crab_deg, in_range(0.0, 60.0));
     v("max_drift_mps", s.max_drift_mps, non_negative());
+    v("min_drift_mps", s.min_drift_mps, non_negative());
+    v("full_drift_mps", s.full_drift_mps, non_negative());
     v("min_speed_mps", s.min_speed_mps, positive());
     v("max_yaw_rate_degps", s.max_yaw_rate_degps, positive());
     v("min_step_m", s.min_step_m, positive());
   }
-  /// Throws convoy::ConfigError naming prefix.<field> and the value.
+  /// Throws convoy::ConfigError naming prefix.<field> and the value (also when full_drift_mps
+  /// is not above min_drift_mps).
   void validate(const char* prefix) const;
 };
 
