@@ -119,12 +119,18 @@ struct Trio {
   std::vector<std::unique_ptr<Agent>> agents;
   std::vector<NavInput> navs;
   double t = 0.0;
-  Trio() {
+  /// `baseline`: every agent runs ConvoyBaseline with active convoying.
+  explicit Trio(bool baseline = false) {
     // In a line south of the route's first point, facing it: the order is a > b > c.
     const char* names[] = {"a", "b", "c"};
     for (int i = 0; i < 3; ++i) {
       ports.push_back(std::make_unique<SignallingPort>(bus.connect(names[i])));
-      agents.push_back(std::make_unique<Agent>(params(names[i]), *ports.back()));
+      AgentParams p = params(names[i]);
+      if (baseline) {
+        p.policy = behaviours::Policy::kBaseline;
+        p.baseline.active_convoying = true;
+      }
+      agents.push_back(std::make_unique<Agent>(p, *ports.back()));
       NavInput n;
       n.y_m = 40.0 - 10.0 * i;
       navs.push_back(n);
@@ -507,6 +513,33 @@ TEST(Agent, AFollowerIsJoiningAndNotInRangeUntilItReachesItsTargetsTrail) {
   trio.run(1.5, {true, true, true});
   b = latest_statuses(op).at("b");
   EXPECT_EQ(b.activity, fleet::Activity::kConvoying);
+}
+
+// Under the baseline the leader hands on no trail (its first follower drops its own markers),
+// and a follower hands each marker it removes to the one behind it.
+TEST(Agent, UnderTheBaselineMarkersGoDownTheChainFromTheFirstFollowerOnly) {
+  Trio trio(true);
+  fleet::FleetPort& op = trio.bus.connect("op");
+  ASSERT_EQ(trio.agents[2]->auction().chain(), (std::vector<std::string>{"a", "b", "c"}));
+  // a drives north at 1 m/s; b 8 m behind it on its track; c waits.
+  std::map<std::string, int> points_from;
+  for (int i = 0; i < 300; ++i) {
+    trio.navs[0].y_m = 40.0 + 0.1 * i;
+    trio.navs[0].speed_mps = 1.0;
+    trio.navs[1].y_m = trio.navs[0].y_m - 8.0;
+    trio.navs[1].speed_mps = 1.0;
+    trio.run(0.1, {true, true, true});
+    for (const fleet::FleetMessage& m : op.take_inbox()) {
+      if (const auto* p = std::get_if<fleet::TrajectoryPoint>(&m)) {
+        ++points_from[p->sender];
+        EXPECT_EQ(p->recipient, "c");
+        EXPECT_EQ(p->speed_mps, 0.0);
+      }
+    }
+  }
+  EXPECT_EQ(points_from.count("a"), 0u);
+  EXPECT_GE(points_from["b"], 8);  // 30 m driven, a marker every 2-3 m
+  EXPECT_EQ(points_from.count("c"), 0u);
 }
 
 TEST(AgentParams, ReturnRadiiMustNest) {

@@ -1,14 +1,18 @@
-// ConvoyBaseline: its speed bands, the speed objective shaped by them, and its formation hold.
+// ConvoyBaseline: its speed bands, the speed objective shaped by them, its formation hold, and
+// its markers (passive, handed on, active).
 #include "convoy/behaviours/convoy_baseline.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "behaviour_scene.h"
+#include "convoy/common/validation.h"
 #include "convoy/helm/decision_domain.h"
 #include "convoy/helm/helm.h"
 
@@ -25,7 +29,7 @@ TEST(BaselineSpeed, Bands) {
 }
 
 TEST(ConvoyBaseline, HoldsUntilTheTargetLeavesItsFirstMarker) {
-  BhvConvoyBaseline bhv("baseline", BaselineParams{});
+  BhvConvoyBaseline bhv("baseline", "me", BaselineParams{});
   bhv.make_follower("lead");
   Scene s;
   s.contacts = {{"lead", 0.0, 10.0, 0.0, 1.0, 0.0}};
@@ -75,7 +79,7 @@ TEST(ConvoyBaseline, AFollowerJustBeyondTheFasterRangeGetsTheSpeedItAsksFor) {
   // with speed between steps the helm gives what the behaviour asks.
   BhvConvoyBaseline* bhv = nullptr;
   helm::Helm helm;
-  bhv = helm.add(std::make_unique<BhvConvoyBaseline>("baseline", BaselineParams{}));
+  bhv = helm.add(std::make_unique<BhvConvoyBaseline>("baseline", "me", BaselineParams{}));
   helm.set_speed_between_steps(true);
   bhv->make_follower("lead");
   std::vector<helm::Contact> contacts;
@@ -94,6 +98,118 @@ TEST(ConvoyBaseline, AFollowerJustBeyondTheFasterRangeGetsTheSpeedItAsksFor) {
   EXPECT_NEAR(bhv->follow_state().range_along_m, 11.0, 0.5);
   EXPECT_GT(decided, 1.205);
   EXPECT_NEAR(decided, bhv->follow_state().desired_speed_mps, 0.01);
+}
+
+BaselineParams active() {
+  BaselineParams p;
+  p.active_convoying = true;
+  return p;
+}
+
+fleet::TrajectoryPoint marker_from(const std::string& sender, std::uint64_t seq, double x,
+                                   double y) {
+  fleet::TrajectoryPoint m;
+  m.sender = sender;
+  m.recipient = "me";
+  m.seq = seq;
+  m.x_m = x;
+  m.y_m = y;
+  return m;
+}
+
+TEST(ConvoyBaseline, DropsItsPassiveMarkersOneMetreAsternOfTheTarget) {
+  BhvConvoyBaseline bhv("baseline", "me", BaselineParams{});
+  bhv.make_follower("lead");
+  Scene s;
+  s.contacts = {{"lead", 0.0, 20.0, 0.0, 1.0, 0.0}};  // heading north
+  s.at(bhv, 0.0, 0.0, 0.0, 0.0, 0.0);
+  s.contacts[0] = {"lead", 0.0, 24.0, 0.0, 1.0, 4.0};
+  s.at(bhv, 4.0, 0.0, 0.0, 0.0, 0.0);
+  ASSERT_EQ(bhv.marker_count(), 2u);
+  // Markers at y = 19 and 23: convoy range 19 + 4 + 1 = 24, the distance to the target.
+  EXPECT_NEAR(bhv.follow_state().range_along_m, 24.0, 1e-9);
+  EXPECT_FALSE(bhv.active());
+}
+
+TEST(ConvoyBaseline, HandsEachMarkerItRemovesToItsFollower) {
+  BhvConvoyBaseline bhv("baseline", "me", active());
+  bhv.make_follower("lead");
+  bhv.set_follower("next");
+  Scene s;
+  s.contacts = {{"lead", 0.0, 8.0, 0.0, 1.0, 0.0}};
+  s.at(bhv, 0.0, 0.0, 0.0, 0.0, 0.0);  // a marker at y = 7
+  EXPECT_TRUE(bhv.take_outgoing().empty());
+  s.contacts[0] = {"lead", 0.0, 12.0, 0.0, 1.0, 4.0};  // a second at y = 11
+  s.at(bhv, 4.0, 0.0, 5.0, 0.0, 1.0);                  // 2 m from the first: captured
+  const auto out = bhv.take_outgoing();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].sender, "me");
+  EXPECT_EQ(out[0].recipient, "next");
+  EXPECT_NEAR(out[0].y_m, 7.0, 1e-9);
+  EXPECT_EQ(out[0].speed_mps, 0.0);  // positions only
+  EXPECT_DOUBLE_EQ(out[0].seed_time_s, 4.0);
+  EXPECT_TRUE(bhv.take_outgoing().empty());
+}
+
+TEST(ConvoyBaseline, AFollowerOfAFollowerBuildsItsTailFromTheMarkersItsTargetHit) {
+  BhvConvoyBaseline bhv("baseline", "me", active());
+  bhv.make_follower("mid");
+  Scene s;
+  s.contacts = {{"mid", 0.0, 20.0, 0.0, 1.0, 0.0}};
+  s.at(bhv, 0.0, 0.0, 0.0, 0.0, 0.0);
+  ASSERT_EQ(bhv.marker_count(), 1u);  // passive, 1 m astern of mid
+  EXPECT_FALSE(bhv.receive_marker(marker_from("other", 0, 0.0, 5.0)));  // not the target
+  fleet::TrajectoryPoint to_other = marker_from("mid", 0, 0.0, 5.0);
+  to_other.recipient = "other";
+  EXPECT_FALSE(bhv.receive_marker(to_other));
+  EXPECT_TRUE(bhv.receive_marker(marker_from("mid", 0, 0.0, 17.0)));
+  EXPECT_TRUE(bhv.receive_marker(marker_from("mid", 1, 0.0, 20.0)));
+  EXPECT_TRUE(bhv.receive_marker(marker_from("mid", 2, 0.0, 23.0)));   // hit, still 3 m ahead
+  EXPECT_FALSE(bhv.receive_marker(marker_from("mid", 1, 0.0, 20.0)));  // resent
+  s.contacts[0] = {"mid", 0.0, 20.0, 0.0, 1.0, 1.0};
+  s.at(bhv, 1.0, 0.0, 10.0, 0.0, 1.0);
+  EXPECT_TRUE(bhv.active());
+  EXPECT_EQ(bhv.marker_count(), 3u);  // the passive marker gave way
+  // 7 to the aft marker, 6 along the markers, and the least distance from one to mid (0):
+  // 13 m, though mid is 10 m ahead. The one ahead of mid is taken as if it were astern.
+  EXPECT_NEAR(bhv.follow_state().range_along_m, 13.0, 1e-9);
+}
+
+TEST(ConvoyBaseline, AnActiveTailEmptiedByItsLengthGoesBackToPassiveMarkers) {
+  BhvConvoyBaseline bhv("baseline", "me", active());
+  bhv.make_follower("mid");
+  Scene s;
+  s.contacts = {{"mid", 0.0, 10.0, 0.0, 1.0, 0.0}};
+  s.at(bhv, 0.0, 0.0, -30.0, 0.0, 0.0);
+  ASSERT_TRUE(bhv.receive_marker(marker_from("mid", 0, 0.0, 9.0)));
+  s.at(bhv, 0.5, 0.0, -30.0, 0.0, 0.0);
+  EXPECT_TRUE(bhv.active());
+  // mid stops hitting markers and drives on: the tail grows past 10 m and empties.
+  s.contacts[0] = {"mid", 0.0, 30.0, 0.0, 1.0, 20.0};
+  s.at(bhv, 20.0, 0.0, -30.0, 0.0, 0.0);
+  EXPECT_FALSE(bhv.active());
+  ASSERT_EQ(bhv.marker_count(), 1u);
+  EXPECT_NEAR(bhv.follow_state().range_along_m, 60.0, 1e-9);  // 59 to 1 m astern of mid, + 1
+}
+
+TEST(ConvoyBaseline, WithoutActiveConvoyingEveryFollowerDropsItsOwnMarkers) {
+  BhvConvoyBaseline bhv("baseline", "me", BaselineParams{});  // the authors' default: off
+  bhv.make_follower("mid");
+  bhv.set_follower("next");
+  EXPECT_FALSE(bhv.receive_marker(marker_from("mid", 0, 0.0, 5.0)));
+  Scene s;
+  s.contacts = {{"mid", 0.0, 8.0, 0.0, 1.0, 0.0}};
+  s.at(bhv, 0.0, 0.0, 0.0, 0.0, 0.0);
+  s.contacts[0] = {"mid", 0.0, 12.0, 0.0, 1.0, 4.0};
+  s.at(bhv, 4.0, 0.0, 5.0, 0.0, 1.0);
+  EXPECT_FALSE(bhv.active());
+  EXPECT_TRUE(bhv.take_outgoing().empty());
+}
+
+TEST(BaselineParamsTest, MarkersMustBeCloserThanTheTailIsLong) {
+  BaselineParams p;
+  p.inter_mark_range_m = 10.0;
+  EXPECT_THROW(p.validate(), ConfigError);
 }
 
 }  // namespace

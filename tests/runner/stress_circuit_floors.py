@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """The stress circuit's Table I (issue 3, item 9; margins from issue 13), checked on
 `convoy_bench --policy all --json` with the shipped mission: the baseline clearly below both
-ConvoyPD policies on PTIC(all) (by 0.3 or more), pd_psc no worse than pd beyond the spread the
+ConvoyPD policies on PTIC(all) (by 0.3 or more) while each of its followers behind the first
+is in range at least 45 % of the time (the paper's Table I 36-49 %, the authors' behaviour in
+MOOS-IvP here 75-86 %; ours 68-74 %), pd_psc no worse than pd beyond the spread the
 sweep measures between them (0.05), pd_psc's PTIC(all) >= 0.70 with I_s(all) >= 0.97, every
 ConvoyPD follower's I_s >= 0.95, pd's I_t(all) >= 0.85, no collision and no separation under
 2 m, and the convoy formed by auction in every run. The runner is deterministic, so these are
@@ -31,6 +33,10 @@ def main():
     check(ptic["baseline"] + 0.3 <= min(ptic["pd"], ptic["pd_psc"]),
           "PTIC(all) baseline %.3f at least 0.3 under pd %.3f and pd_psc %.3f" %
           (ptic["baseline"], ptic["pd"], ptic["pd_psc"]))
+    for a in runs["baseline"]["per_agent"]:
+        if a["k"] >= 2:
+            check(a["ptic"] >= 0.45, "baseline k=%d (%s) PTIC %.3f >= 0.45" % (a["k"], a["name"],
+                                                                                a["ptic"]))
     check(ptic["pd_psc"] >= ptic["pd"] - 0.05,
           "PTIC(all) pd_psc %.3f >= pd %.3f - 0.05" % (ptic["pd_psc"], ptic["pd"]))
     for p in ("pd", "pd_psc"):

@@ -70,8 +70,8 @@ Agent::Agent(const AgentParams& params, fleet::FleetPort& fleet)
       std::make_unique<behaviours::BhvConvoyPd>("convoy_pd", params_.name, params_.convoy_pd));
   convoy_pd_->set_run_condition(
       [this, pd] { return role_ == Role::kLeader || (role_ == Role::kFollower && pd); });
-  baseline_ = helm_.add(
-      std::make_unique<behaviours::BhvConvoyBaseline>("convoy_baseline", params_.baseline));
+  baseline_ = helm_.add(std::make_unique<behaviours::BhvConvoyBaseline>(
+      "convoy_baseline", params_.name, params_.baseline));
   baseline_->set_run_condition([this, pd] { return role_ == Role::kFollower && !pd; });
   avoid_ = helm_.add(std::make_unique<behaviours::BhvCollisionAvoidance>(
       "collision_avoidance", params_.collision_avoidance));
@@ -97,7 +97,12 @@ void Agent::handle(const fleet::FleetMessage& message) {
     heard_s_[*from] = now_s_;
   }
   if (const auto* p = std::get_if<fleet::TrajectoryPoint>(&message)) {
-    convoy_pd_->receive_point(*p);
+    // Under the baseline the points on the wire are the markers a follower removed.
+    if (params_.policy == behaviours::Policy::kBaseline) {
+      baseline_->receive_marker(*p);
+    } else {
+      convoy_pd_->receive_point(*p);
+    }
   } else if (const auto* e = std::get_if<fleet::NeighbourError>(&message)) {
     convoy_pd_->receive_neighbour_error(*e);
   } else if (const auto* n = std::get_if<fleet::NodeReport>(&message)) {
@@ -365,7 +370,12 @@ std::string Agent::behaviour_states() const {
 }
 
 void Agent::publish_periodic(double now_s, const NavInput& nav) {
-  for (fleet::TrajectoryPoint& p : convoy_pd_->take_outgoing()) fleet_.publish(std::move(p));
+  // The baseline's leader hands on no trail: its first follower drops its own markers.
+  const bool baseline = params_.policy == behaviours::Policy::kBaseline;
+  for (fleet::TrajectoryPoint& p : convoy_pd_->take_outgoing()) {
+    if (!baseline) fleet_.publish(std::move(p));
+  }
+  for (fleet::TrajectoryPoint& p : baseline_->take_outgoing()) fleet_.publish(std::move(p));
   if (auto e = convoy_pd_->take_error_report(now_s)) fleet_.publish(*e);
   if (now_s - last_node_report_s_ >= params_.node_report_period_s) {
     last_node_report_s_ = now_s;
@@ -489,6 +499,7 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   // for whoever follows next, instead of going on to the last follower: a leader cut off
   // from its convoy so gives it the trail it drove meanwhile when the two merge again.
   convoy_pd_->set_follower(auction_.follower().value_or(std::string()));
+  baseline_->set_follower(convoy_pd_->follower());
   // Collision avoidance leaves the convoy law to space this vehicle from its target, and from
   // its follower while that one is astern and not already close (the vehicle behind keeps the
   // distance). A follower ahead of us or alongside (the convoy still forming) is avoided like

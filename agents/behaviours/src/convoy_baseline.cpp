@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "convoy/common/angles.h"
 
@@ -57,9 +59,52 @@ std::array<float, helm::kSpeedCount> baseline_speed_utility(double desired, Base
   return out;
 }
 
-BhvConvoyBaseline::BhvConvoyBaseline(std::string name, const BaselineParams& params)
-    : helm::Behaviour(std::move(name)), params_(params) {
+BhvConvoyBaseline::BhvConvoyBaseline(std::string name, std::string vehicle,
+                                     const BaselineParams& params)
+    : helm::Behaviour(std::move(name)), params_(params), vehicle_(std::move(vehicle)) {
   params_.validate();
+}
+
+void BhvConvoyBaseline::make_follower(const std::string& target) {
+  target_ = target;
+  markers_.clear();
+  speeds_.clear();
+  active_ = false;
+  received_any_ = false;
+  trail_started_ = false;
+  follow_ = ConvoyFollowState{};
+}
+
+bool BhvConvoyBaseline::receive_marker(const fleet::TrajectoryPoint& marker) {
+  if (!params_.active_convoying || target_.empty() || marker.sender != target_ ||
+      marker.recipient != vehicle_) {
+    return false;
+  }
+  if (received_any_ && marker.seq <= last_received_seq_) return false;  // resent or stale
+  received_any_ = true;
+  last_received_seq_ = marker.seq;
+  if (!active_) markers_.clear();  // the passive tail gives way to the target's own
+  active_ = true;
+  markers_.push_back({marker.x_m, marker.y_m});
+  return true;
+}
+
+std::vector<fleet::TrajectoryPoint> BhvConvoyBaseline::take_outgoing() {
+  std::vector<fleet::TrajectoryPoint> out;
+  out.swap(outgoing_);
+  return out;
+}
+
+void BhvConvoyBaseline::hand_on(const Marker& removed, double now_s) {
+  if (!params_.active_convoying || follower_.empty()) return;
+  fleet::TrajectoryPoint p;
+  p.sender = vehicle_;
+  p.recipient = follower_;
+  p.seq = next_seq_++;
+  p.x_m = removed.x_m;
+  p.y_m = removed.y_m;
+  p.seed_time_s = now_s;  // when it was hit; no speed, heading or turn rate embedded
+  outgoing_.push_back(std::move(p));
 }
 
 helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
@@ -74,13 +119,18 @@ helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
   }
   const double x = ctx.nav.x_m;
   const double y = ctx.nav.y_m;
+  const auto add_passive_marker = [&] {
+    // 1 m astern of the target, so the target itself can serve as the next marker.
+    const double astern = deg_to_rad(target->heading_deg + 180.0);
+    markers_.push_back({target->x_m + std::sin(astern), target->y_m + std::cos(astern)});
+  };
   if (target->stamp_s > last_report_stamp_s_) {
     last_report_stamp_s_ = target->stamp_s;
     speeds_.push_back({target->stamp_s, target->speed_mps});
-    if (markers_.empty() ||
-        std::hypot(target->x_m - markers_.back().x_m, target->y_m - markers_.back().y_m) >=
-            params_.inter_mark_range_m) {
-      markers_.push_back({target->x_m, target->y_m});
+    if (!active_ && (markers_.empty() ||
+                     std::hypot(target->x_m - markers_.back().x_m,
+                                target->y_m - markers_.back().y_m) >= params_.inter_mark_range_m)) {
+      add_passive_marker();
     }
   }
   while (!speeds_.empty() && speeds_.front().stamp_s < ctx.time_s - params_.lead_speed_window_s) {
@@ -95,18 +145,20 @@ helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
 
   const auto tail_length = [&] {
     double length = 0.0;
-    for (std::size_t i = 1; i < markers_.size(); ++i) {
-      length +=
-          std::hypot(markers_[i].x_m - markers_[i - 1].x_m, markers_[i].y_m - markers_[i - 1].y_m);
+    double to_target = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < markers_.size(); ++i) {
+      if (i > 0) {
+        length += std::hypot(markers_[i].x_m - markers_[i - 1].x_m,
+                             markers_[i].y_m - markers_[i - 1].y_m);
+      }
+      to_target = std::min(
+          to_target, std::hypot(target->x_m - markers_[i].x_m, target->y_m - markers_[i].y_m));
     }
-    if (!markers_.empty()) {
-      length += std::hypot(target->x_m - markers_.back().x_m, target->y_m - markers_.back().y_m);
-    }
-    return length;
+    return markers_.empty() ? 0.0 : length + to_target;
   };
-  // Remove the aft marker on capture, slip, or an over-long tail.
+  // Remove the aft marker on capture, slip, or an over-long tail; each goes to the follower.
   while (!markers_.empty()) {
-    const Marker& aft = markers_.front();
+    const Marker aft = markers_.front();
     const double d = std::hypot(aft.x_m - x, aft.y_m - y);
     bool remove = d <= params_.capture_range_m;
     if (!remove && d <= params_.slip_range_m) {
@@ -114,11 +166,19 @@ helm::BehaviourOutput BhvConvoyBaseline::tick(const helm::HelmContext& ctx,
       remove = std::abs(off) > 90.0;
     }
     follow_.joined |= remove;  // captured or slipped: on the target's trail
-    if (!remove) remove = markers_.size() > 1 && tail_length() > params_.tail_length_max_m;
+    // A passive tail keeps its newest marker (the next report adds one); an active one may
+    // empty, and then goes back to passive markers.
+    if (!remove) {
+      remove = (active_ || markers_.size() > 1) && tail_length() > params_.tail_length_max_m;
+    }
     if (!remove) break;
     markers_.pop_front();
+    hand_on(aft, ctx.time_s);
   }
-
+  if (active_ && markers_.empty()) {
+    active_ = false;
+    add_passive_marker();
+  }
   const double contact_range = std::hypot(target->x_m - x, target->y_m - y);
   double range = contact_range;
   double aim_x = target->x_m;

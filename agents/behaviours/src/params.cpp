@@ -107,6 +107,9 @@ void BaselineParams::validate(const std::string& p) const {
     fail_config(p + ".slower_range_m", slower_range_m,
                 "ranges must satisfy full_stop < slower <= ideal <= faster < full_lag");
   }
+  if (inter_mark_range_m >= tail_length_max_m) {
+    fail_config(p + ".inter_mark_range_m", inter_mark_range_m, "must be < tail_length_max_m");
+  }
 }
 
 void CollisionAvoidanceParams::validate(const std::string& p) const {

@@ -166,6 +166,10 @@ struct BaselineParams {
   double capture_range_m = 3.0;
   double slip_range_m = 15.0;
   double tail_length_max_m = 10.0;
+  /// Build a follower of a follower's tail from the markers its target removed (the
+  /// authors' active_convoying, off by default there and in the paper's Table I; on in the
+  /// MOOS-IvP run measured here). Off: every follower drops its own markers.
+  bool active_convoying = false;
   double max_speed_mps = 1.5;
   /// Formation safety, not part of the compared policy: until the target has moved
   /// inter_mark_range_m (one marker, no trail yet), hold station while it is closer than this.
@@ -185,6 +189,7 @@ struct BaselineParams {
     v("capture_range_m", s.capture_range_m, positive());
     v("slip_range_m", s.slip_range_m, positive());
     v("tail_length_max_m", s.tail_length_max_m, positive());
+    v("active_convoying", s.active_convoying);
     v("max_speed_mps", s.max_speed_mps, in_range(0.1, 2.0));
     v("hold_range_m", s.hold_range_m, non_negative());
     v("course_base_width_deg", s.course_base_width_deg, in_range(1.0, 180.0));
