@@ -7,6 +7,7 @@
 #include <memory>
 
 #include <array>
+#include <functional>
 
 #include <cmath>
 #include <limits>
@@ -119,17 +120,14 @@ struct Trio {
   std::vector<std::unique_ptr<Agent>> agents;
   std::vector<NavInput> navs;
   double t = 0.0;
-  /// `baseline`: every agent runs ConvoyBaseline with active convoying.
-  explicit Trio(bool baseline = false) {
+  /// `adjust` changes every agent's parameters before it starts.
+  explicit Trio(const std::function<void(AgentParams&)>& adjust = {}) {
     // In a line south of the route's first point, facing it: the order is a > b > c.
     const char* names[] = {"a", "b", "c"};
     for (int i = 0; i < 3; ++i) {
       ports.push_back(std::make_unique<SignallingPort>(bus.connect(names[i])));
       AgentParams p = params(names[i]);
-      if (baseline) {
-        p.policy = behaviours::Policy::kBaseline;
-        p.baseline.active_convoying = true;
-      }
+      if (adjust) adjust(p);
       agents.push_back(std::make_unique<Agent>(p, *ports.back()));
       NavInput n;
       n.y_m = 40.0 - 10.0 * i;
@@ -149,10 +147,12 @@ struct Trio {
       for (int i = 0; i < 3; ++i) {
         if (!alive[static_cast<std::size_t>(i)]) continue;
         navs[static_cast<std::size_t>(i)].stamp_s = t;
-        agents[static_cast<std::size_t>(i)]->tick(t, navs[static_cast<std::size_t>(i)]);
+        thrust[static_cast<std::size_t>(i)] =
+            agents[static_cast<std::size_t>(i)]->tick(t, navs[static_cast<std::size_t>(i)]);
       }
     }
   }
+  std::array<frontseat::ThrusterPair, 3> thrust{};  ///< each agent's last output
 };
 
 TEST(Agent, ASilentTargetIsLostAndItsFollowerFollowsTheOneAhead) {
@@ -336,6 +336,33 @@ TEST(Agent, TheLeaderDrivesSlowerWhileAVehicleLostAloneMayComeBack) {
 // Two lost at once may be a convoy of their own driving on behind, which cannot see ours; a
 // leader that hears nobody is the one cut off, with its convoy driving on behind it. Slowing
 // down would only bring them onto it blind.
+// While its convoy first forms, the leader waits for the follower lagging most, until every
+// follower is close at once; then it drives the route's speed, whoever lags later.
+TEST(Agent, TheLeaderWaitsForItsConvoyToFormOnce) {
+  Trio trio([](AgentParams& p) { p.convoy_pd.wait_formation_s = 100.0; });
+  Agent& a = *trio.agents[0];
+  const double route_mps = AgentParams{}.waypoint.speed_mps;
+  // b and c 10 m behind their targets: 3 m from r_d, 1 m more than the 2 m allowed.
+  trio.run(2.0, {true, true, true});
+  EXPECT_NEAR(a.snapshot().decision.speed_mps, route_mps - 0.1, 0.051);
+  trio.navs[1].y_m = 33.5;  // both within 2 m of r_d
+  trio.navs[2].y_m = 27.0;
+  trio.run(2.0, {true, true, true});
+  EXPECT_NEAR(a.snapshot().decision.speed_mps, route_mps, 0.051);
+  trio.navs[2].y_m = 10.0;  // c drops back 16 m: formed once, no more waiting
+  trio.run(2.0, {true, true, true});
+  EXPECT_NEAR(a.snapshot().decision.speed_mps, route_mps, 0.051);
+
+  // Never slower than wait_formation_max_slowdown_mps under the route's speed.
+  Trio capped([](AgentParams& p) {
+    p.convoy_pd.wait_formation_s = 100.0;
+    p.convoy_pd.wait_formation_max_slowdown_mps = 0.2;
+  });
+  capped.navs[2].y_m = 15.0;  // c 15 m behind b: 0.1 x (8 - 2) = 0.6 m/s, capped at 0.2
+  capped.run(2.0, {true, true, true});
+  EXPECT_NEAR(capped.agents[0]->snapshot().decision.speed_mps, route_mps - 0.2, 0.051);
+}
+
 TEST(Agent, TheLeaderDoesNotSlowForAGroupLostOrWhenItIsTheOneCutOff) {
   for (const bool leader_cut : {false, true}) {
     SCOPED_TRACE(leader_cut ? "a cut off" : "b and c cut off");
@@ -518,7 +545,10 @@ TEST(Agent, AFollowerIsJoiningAndNotInRangeUntilItReachesItsTargetsTrail) {
 // Under the baseline the leader hands on no trail (its first follower drops its own markers),
 // and a follower hands each marker it removes to the one behind it.
 TEST(Agent, UnderTheBaselineMarkersGoDownTheChainFromTheFirstFollowerOnly) {
-  Trio trio(true);
+  Trio trio([](AgentParams& p) {
+    p.policy = behaviours::Policy::kBaseline;
+    p.baseline.active_convoying = true;
+  });
   fleet::FleetPort& op = trio.bus.connect("op");
   ASSERT_EQ(trio.agents[2]->auction().chain(), (std::vector<std::string>{"a", "b", "c"}));
   // a drives north at 1 m/s; b 8 m behind it on its track; c waits.
@@ -540,6 +570,28 @@ TEST(Agent, UnderTheBaselineMarkersGoDownTheChainFromTheFirstFollowerOnly) {
   EXPECT_EQ(points_from.count("a"), 0u);
   EXPECT_GE(points_from["b"], 8);  // 30 m driven, a marker every 2-3 m
   EXPECT_EQ(points_from.count("c"), 0u);
+}
+
+// A follower holding station for want of a trail (c: b has not reached a's yet) turns on the
+// spot to face its target when told to, and otherwise keeps its heading.
+TEST(Agent, AFollowerHoldingForATrailPivotsToFaceItsTarget) {
+  for (const bool pivot : {false, true}) {
+    Trio trio([pivot](AgentParams& p) { p.convoy_pd.empty_queue_hold_pivot = pivot; });
+    trio.navs[2].heading_deg = 180.0;  // c faces away from b, 10 m north of it
+    trio.run(1.0, {true, true, true});
+    ASSERT_TRUE(trio.agents[2]->snapshot().follow.holding);
+    const frontseat::ThrusterPair c = trio.thrust[2];
+    if (pivot) {
+      EXPECT_LT(c.left_pct * c.right_pct, 0.0) << c.left_pct << " " << c.right_pct;
+    } else {
+      EXPECT_EQ(c.left_pct, 0.0);
+      EXPECT_EQ(c.right_pct, 0.0);
+    }
+    trio.navs[2].heading_deg = 5.0;  // facing b: nothing more to turn
+    trio.run(1.0, {true, true, true});
+    EXPECT_EQ(trio.thrust[2].left_pct, 0.0);
+    EXPECT_EQ(trio.thrust[2].right_pct, 0.0);
+  }
 }
 
 TEST(AgentParams, ReturnRadiiMustNest) {

@@ -242,9 +242,12 @@ TEST(ConvoyPdFollower, EmptyQueueHoldsNearTheTargetAndClosesFromAfar) {
   s.contacts = {{"lead", 10.0, 0.0, 0.0, 1.0, 0.0}};
   ASSERT_TRUE(s.at(bhv, 0.0, 0.0, 0.0, 0.0, 0.0).has_objective);
   EXPECT_EQ(bhv.follow_state().desired_speed_mps, 0.0);
+  EXPECT_TRUE(bhv.follow_state().holding);
+  EXPECT_NEAR(bhv.follow_state().desired_course_deg, 90.0, 1e-9);  // faces the target
   s.contacts[0].x_m = 30.0;
   s.at(bhv, 0.1, 0.0, 0.0, 0.0, 0.0);
   EXPECT_DOUBLE_EQ(bhv.follow_state().desired_speed_mps, 0.5 * 1.2);
+  EXPECT_FALSE(bhv.follow_state().holding);
   EXPECT_NEAR(bhv.follow_state().desired_course_deg, 90.0, 1e-9);
 }
 

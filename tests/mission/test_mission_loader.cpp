@@ -75,6 +75,8 @@ void expect_stress_circuit_common(const MissionConfig& c) {
   EXPECT_EQ(c.convoy_pd.point_spacing_m, 1.0);
   EXPECT_EQ(c.convoy_pd.capture_range_m, 2.0);
   EXPECT_EQ(c.convoy_pd.slip_range_m, 10.0);
+  EXPECT_EQ(c.convoy_pd.empty_queue_hold_range_m, 30.0);
+  EXPECT_TRUE(c.convoy_pd.empty_queue_hold_pivot);  // faces its target while it holds
   EXPECT_EQ(c.convoy_pd.max_lag_m, 20.0);
   EXPECT_EQ(c.policy, Policy::kPdPsc);
   const std::vector<Point2> region = {{-112, -68}, {-78, -153}, {22, -144},

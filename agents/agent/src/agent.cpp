@@ -296,6 +296,23 @@ double Agent::wait_slowdown_mps(double now_s) {
       rejoined_s_.clear();
     }
   }
+  if (!formation_waited_ && p.wait_formation_s > 0.0) {
+    // The convoy first forms: wait for whoever lags most until every follower of the chain
+    // is close at once.
+    const std::vector<std::string>& chain = auction_.chain();
+    const bool all_formed =
+        chain.size() > 1 &&
+        std::all_of(chain.begin() + 1, chain.end(), [&](const std::string& name) {
+          const std::optional<double> r_e = convoy_pd_->range_error_of(name, now_s);
+          return r_e && *r_e <= p.wait_lag_m;
+        });
+    if (all_formed || now_s - leading_since_s_ > p.wait_formation_s) {
+      formation_waited_ = true;
+    } else {
+      slowdown_mps = std::max(slowdown_mps, std::min(convoy_pd_->wait_slowdown_mps(chain, now_s),
+                                                     p.wait_formation_max_slowdown_mps));
+    }
+  }
   if (lost_waits_.size() == 1 && lost_waits_.begin()->second.alone) {
     slowdown_mps = std::max(slowdown_mps, p.wait_lost_slowdown_mps);
   }
@@ -349,6 +366,8 @@ void Agent::apply(const auction::Assignment& won) {
   travelled_m_ = 0.0;
   if (won.leader) {
     role_ = Role::kLeader;
+    leading_since_s_ = now_s_;
+    formation_waited_ = false;
     waypoint_->assign(won.task.points, won.task.laps, won.task.speed_mps);
     convoy_pd_->make_leader(won.task.task_id);
   } else {
@@ -606,7 +625,14 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
                     snapshot_.activity == fleet::Activity::kHome ||
                     (blocked && role_ != Role::kReturning);
   snapshot_.guard_pivot = !held && guard.pivot;
-  frontseat_.set_pivot(snapshot_.guard_pivot);
+  // A follower holding for want of a trail turns on the spot to face its target.
+  const behaviours::ConvoyFollowState& follow = convoy_pd_->follow_state();
+  const bool hold_pivot = !held && !stop && role_ == Role::kFollower &&
+                          params_.policy != behaviours::Policy::kBaseline &&
+                          params_.convoy_pd.empty_queue_hold_pivot && follow.valid &&
+                          follow.holding && !follow.joined &&
+                          std::max(nav.speed_mps, 0.0) <= params_.safety_guard.pivot_max_speed_mps;
+  frontseat_.set_pivot(snapshot_.guard_pivot || hold_pivot);
   frontseat_.set_brake(snapshot_.guard_slowed && guard.heard_in_way);
   snapshot_.commanded_course_deg =
       stop && !snapshot_.guard_pivot ? snapshot_.decision.course_deg : guard.course_deg;

@@ -286,6 +286,7 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
   follow_.queue_length = queue_.size();
   follow_.range_along_m = queue_.range_along_m(nav.x_m, nav.y_m, tx, ty);
   follow_.range_error_m = follow_.range_along_m - params_.ideal_range_m;
+  follow_.holding = false;
   if (queue_.empty()) {
     follow_.speed_error_mps = 0.0;
     follow_.desired_speed_mps = params_.empty_queue_speed_fraction * params_.nominal_speed_mps;
@@ -293,6 +294,7 @@ helm::BehaviourOutput BhvConvoyPd::tick_follower(const helm::HelmContext& ctx,
     // manoeuvring only crowds it, so hold station unless it is well beyond the follow range.
     if (follow_.range_along_m <= params_.empty_queue_hold_range_m) {
       follow_.desired_speed_mps = 0.0;
+      follow_.holding = true;
     }
     follow_.desired_course_deg = bearing_deg(tx - nav.x_m, ty - nav.y_m);
   } else {

@@ -158,6 +158,8 @@ class Agent {
   std::map<std::string, helm::Contact> contacts_;
   std::map<std::string, helm::Contact> lost_;  ///< lost vehicles, where they were last seen
   std::map<std::string, double> rejoined_s_;   ///< heard again after lost: when
+  double leading_since_s_ = 0.0;               ///< when this vehicle won the lead
+  bool formation_waited_ = false;              ///< the first formation is over
   struct LostWait {
     double since_s;  ///< when it was lost
     bool alone;      ///< no other was lost meanwhile

@@ -47,6 +47,9 @@ struct ConvoyFollowState {
   /// True once this vehicle has reached its target's trail (captured or slipped a point of
   /// it); until then it is joining, and its range is no measure of convoying.
   bool joined = false;
+  /// True while the follower holds station for want of a trail (empty queue, target within
+  /// the hold range): its speed is 0 and its course the bearing to the target.
+  bool holding = false;
 };
 
 /// A follower's IvP objective (both convoy policies): a course peak at the desired course

@@ -76,6 +76,10 @@ struct ConvoyPdParams {
   /// station: there is no trail to follow yet, and closing in on a target that is still
   /// turning round in the start cluster only crowds it. At least full_stop_range_m; twice r_d.
   double empty_queue_hold_range_m = 14.0;
+  /// While holding so before it has reached any trail, turn on the spot to face the target
+  /// (the frontseat's pivot; the hull stays put), so that it sets off the right way round
+  /// when the trail comes. false: hold on whatever heading it had.
+  bool empty_queue_hold_pivot = false;
   double course_base_width_deg = 180.0;
   /// Steer at the first queued point at least this far away (pure pursuit along the trail);
   /// 0 steers at the next point, as the paper does. A lookahead of a few metres keeps a
@@ -112,6 +116,13 @@ struct ConvoyPdParams {
   double wait_lost_slowdown_mps = 0.9;
   double wait_lost_s = 60.0;
   double wait_min_speed_mps = 0.3;  ///< the leader never waits slower than this
+  /// The leader waits alike while its convoy first forms, but at most
+  /// wait_formation_max_slowdown_mps slower (it still has to clear the start cluster): for up
+  /// to wait_formation_s from taking the lead, until every follower of its chain reports a lag
+  /// of at most wait_lag_m at once. 0 s: the paper's leader, which drives the route's speed
+  /// from the start.
+  double wait_formation_s = 0.0;
+  double wait_formation_max_slowdown_mps = 0.6;
   double priority = 200.0;
   template <class S, class V>
   static void fields(S& s, V&& v) {
@@ -139,6 +150,7 @@ struct ConvoyPdParams {
     v("turn_rate_time_constant_s", s.turn_rate_time_constant_s, positive());
     v("empty_queue_speed_fraction", s.empty_queue_speed_fraction, in_range(0.0, 1.0));
     v("empty_queue_hold_range_m", s.empty_queue_hold_range_m, non_negative());
+    v("empty_queue_hold_pivot", s.empty_queue_hold_pivot);
     v("course_base_width_deg", s.course_base_width_deg, in_range(1.0, 180.0));
     v("course_lookahead_m", s.course_lookahead_m, in_range(0.0, 50.0));
     v("course_extension_chord_m", s.course_extension_chord_m, in_range(0.0, 50.0));
@@ -149,6 +161,8 @@ struct ConvoyPdParams {
     v("wait_lost_slowdown_mps", s.wait_lost_slowdown_mps, in_range(0.0, 2.0));
     v("wait_lost_s", s.wait_lost_s, in_range(0.0, 600.0));
     v("wait_min_speed_mps", s.wait_min_speed_mps, in_range(0.05, 2.0));
+    v("wait_formation_s", s.wait_formation_s, in_range(0.0, 3600.0));
+    v("wait_formation_max_slowdown_mps", s.wait_formation_max_slowdown_mps, in_range(0.0, 2.0));
     v("priority", s.priority, positive());
   }
   void validate(const std::string& prefix = "convoy_pd") const;
