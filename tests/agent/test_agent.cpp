@@ -545,10 +545,7 @@ TEST(Agent, AFollowerIsJoiningAndNotInRangeUntilItReachesItsTargetsTrail) {
 // Under the baseline the leader hands on no trail (its first follower drops its own markers),
 // and a follower hands each marker it removes to the one behind it.
 TEST(Agent, UnderTheBaselineMarkersGoDownTheChainFromTheFirstFollowerOnly) {
-  Trio trio([](AgentParams& p) {
-    p.policy = behaviours::Policy::kBaseline;
-    p.baseline.active_convoying = true;
-  });
+  Trio trio([](AgentParams& p) { p.policy = behaviours::Policy::kBaseline; });
   fleet::FleetPort& op = trio.bus.connect("op");
   ASSERT_EQ(trio.agents[2]->auction().chain(), (std::vector<std::string>{"a", "b", "c"}));
   // a drives north at 1 m/s; b 8 m behind it on its track; c waits.

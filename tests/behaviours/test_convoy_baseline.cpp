@@ -100,12 +100,6 @@ TEST(ConvoyBaseline, AFollowerJustBeyondTheFasterRangeGetsTheSpeedItAsksFor) {
   EXPECT_NEAR(decided, bhv->follow_state().desired_speed_mps, 0.01);
 }
 
-BaselineParams active() {
-  BaselineParams p;
-  p.active_convoying = true;
-  return p;
-}
-
 fleet::TrajectoryPoint marker_from(const std::string& sender, std::uint64_t seq, double x,
                                    double y) {
   fleet::TrajectoryPoint m;
@@ -132,7 +126,7 @@ TEST(ConvoyBaseline, DropsItsPassiveMarkersOneMetreAsternOfTheTarget) {
 }
 
 TEST(ConvoyBaseline, HandsEachMarkerItRemovesToItsFollower) {
-  BhvConvoyBaseline bhv("baseline", "me", active());
+  BhvConvoyBaseline bhv("baseline", "me", BaselineParams{});
   bhv.make_follower("lead");
   bhv.set_follower("next");
   Scene s;
@@ -152,7 +146,7 @@ TEST(ConvoyBaseline, HandsEachMarkerItRemovesToItsFollower) {
 }
 
 TEST(ConvoyBaseline, AFollowerOfAFollowerBuildsItsTailFromTheMarkersItsTargetHit) {
-  BhvConvoyBaseline bhv("baseline", "me", active());
+  BhvConvoyBaseline bhv("baseline", "me", BaselineParams{});
   bhv.make_follower("mid");
   Scene s;
   s.contacts = {{"mid", 0.0, 20.0, 0.0, 1.0, 0.0}};
@@ -176,7 +170,7 @@ TEST(ConvoyBaseline, AFollowerOfAFollowerBuildsItsTailFromTheMarkersItsTargetHit
 }
 
 TEST(ConvoyBaseline, AnActiveTailEmptiedByItsLengthGoesBackToPassiveMarkers) {
-  BhvConvoyBaseline bhv("baseline", "me", active());
+  BhvConvoyBaseline bhv("baseline", "me", BaselineParams{});
   bhv.make_follower("mid");
   Scene s;
   s.contacts = {{"mid", 0.0, 10.0, 0.0, 1.0, 0.0}};
@@ -193,7 +187,9 @@ TEST(ConvoyBaseline, AnActiveTailEmptiedByItsLengthGoesBackToPassiveMarkers) {
 }
 
 TEST(ConvoyBaseline, WithoutActiveConvoyingEveryFollowerDropsItsOwnMarkers) {
-  BhvConvoyBaseline bhv("baseline", "me", BaselineParams{});  // the authors' default: off
+  BaselineParams p;
+  p.active_convoying = false;  // the authors' default and the paper's Table I
+  BhvConvoyBaseline bhv("baseline", "me", p);
   bhv.make_follower("mid");
   bhv.set_follower("next");
   EXPECT_FALSE(bhv.receive_marker(marker_from("mid", 0, 0.0, 5.0)));

@@ -54,7 +54,7 @@ std::string point_error(const std::string& text) {
 }
 
 void expect_stress_circuit_common(const MissionConfig& c) {
-  EXPECT_TRUE(c.baseline.active_convoying);  // as the authors' behaviour ran here
+  EXPECT_TRUE(c.baseline.active_convoying);  // the default: as the authors' behaviour ran here
   ASSERT_EQ(c.vehicles.size(), 5u);
   const std::vector<std::string> names = {"abe", "ben", "cal", "deb", "eve"};
   const std::vector<Point2> starts = {
@@ -287,7 +287,7 @@ TEST(MissionLoader, EveryFieldLands) {
       "  faster_range_m: 11 full_lag_range_m: 40 lag_speed_delta_mps: 0.5\n"
       "  lead_speed_window_s: 3 inter_mark_range_m: 2.5 capture_range_m: 2.4 slip_range_m: 14\n"
       "  tail_length_max_m: 12 max_speed_mps: 1.4 course_base_width_deg: 160 priority: 190\n"
-      "  active_convoying: true }\n"
+      "  active_convoying: false }\n"
       "collision_avoidance { outer_range_m: 22 inner_range_m: 9 completed_range_m: 30\n"
       "  min_util_cpa_m: 3 max_util_cpa_m: 9 horizon_s: 20 contact_timeout_s: 6 priority: 220 }\n"
       "op_region { polygon { x_m: 0 y_m: 0 } polygon { x_m: 9 y_m: 0 } polygon { x_m: 0 y_m: 9 }\n"
@@ -361,7 +361,7 @@ TEST(MissionLoader, EveryFieldLands) {
   EXPECT_EQ(b.max_speed_mps, 1.4);
   EXPECT_EQ(b.course_base_width_deg, 160.0);
   EXPECT_EQ(b.priority, 190.0);
-  EXPECT_TRUE(b.active_convoying);
+  EXPECT_FALSE(b.active_convoying);
 
   const behaviours::CollisionAvoidanceParams& ca = c.collision_avoidance;
   EXPECT_EQ(ca.outer_range_m, 22.0);

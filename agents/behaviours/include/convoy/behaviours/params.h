@@ -181,9 +181,9 @@ struct BaselineParams {
   double slip_range_m = 15.0;
   double tail_length_max_m = 10.0;
   /// Build a follower of a follower's tail from the markers its target removed (the
-  /// authors' active_convoying, off by default there and in the paper's Table I; on in the
-  /// MOOS-IvP run measured here). Off: every follower drops its own markers.
-  bool active_convoying = false;
+  /// authors' active_convoying: on in the MOOS-IvP run measured here, off by default in their
+  /// code and in the paper's Table I). Off: every follower drops its own markers.
+  bool active_convoying = true;
   double max_speed_mps = 1.5;
   /// Formation safety, not part of the compared policy: until the target has moved
   /// inter_mark_range_m (one marker, no trail yet), hold station while it is closer than this.
