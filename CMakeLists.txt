@@ -47,6 +47,7 @@ find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL 3 REQUIRED)
 
 # Ask CMake for its code model (targets, sources, link dependencies) at generate time: the
 # architecture test reads it to check that dependency arrows go one way.

@@ -94,7 +94,7 @@ def print_collisions(report):
 class Fleet:
     def __init__(self, workdir, domain, mission=DEFAULT_MISSION, warp=10.0, agents=None,
                  vehicles=None, qos=None, qos_set=None, participant_profile=None, policy=None,
-                 wrapper=None, network_scenario=None):
+                 wrapper=None, network_scenario=None, secure=None):
         self.workdir = workdir
         os.makedirs(workdir, exist_ok=True)
         self.domain = domain
@@ -112,6 +112,8 @@ class Fleet:
             self.common += ["--participant-profile", participant_profile]
         if network_scenario:  # in-process degradation of every process's fleet participant
             self.common += ["--network-scenario", network_scenario]
+        if secure:  # DDS-Security from this keystore (scripts/make-keystore)
+            self.common += ["--secure", secure]
         # A command prefix for every process (["ip", "netns", "exec", NAME]), or a function of
         # the process key ("sim_server", "agent_abe", "gs_log", "gs" for one-shot commands)
         # giving each its own (a network namespace per host).
@@ -284,6 +286,17 @@ def run_convoy(fleet, log_path, laps=None, start_vehicles=None, hold_s=1.0, task
     if code != 0:
         raise RuntimeError("task waypoint failed: " + text.strip())
     return text.strip()
+
+
+def make_keystore(keystore, mission=DEFAULT_MISSION, agents=None, extra=()):
+    """Makes or completes the keystore for the fleet (scripts/make-keystore); returns it."""
+    argv = [os.path.join(ROOT, "scripts", "make-keystore"), "--mission", mission]
+    if agents:
+        argv += ["--agents", str(agents)]
+    for e in extra:
+        argv += ["--enclave", e]
+    subprocess.run(argv + [keystore], check=True, stdout=subprocess.DEVNULL)
+    return keystore
 
 
 def report_json(log_path):

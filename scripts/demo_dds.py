@@ -36,6 +36,9 @@ def main():
                     help="fleet DDS domain (the vehicle bus is domain + 1)")
     ap.add_argument("--out", default=os.path.join(convoy_fleet.OUT_ROOT, "demo"))
     ap.add_argument("--quiet", action="store_true", help="no live status table")
+    ap.add_argument("--secure", nargs="?", const="", default=None, metavar="KEYSTORE",
+                    help="run with DDS-Security from KEYSTORE (default: OUT/keystore, made with "
+                         "scripts/make-keystore if missing)")
     a = ap.parse_args()
 
     os.makedirs(a.out, exist_ok=True)
@@ -44,11 +47,16 @@ def main():
     if a.agents and a.agents != 5:
         vehicles = ["abe", "ben", "cal", "deb", "eve"][: a.agents] + [
             "v%02d" % i for i in range(6, a.agents + 1)]
+    keystore = None
+    if a.secure is not None:
+        keystore = convoy_fleet.make_keystore(a.secure or os.path.join(a.out, "keystore"),
+                                              mission=a.mission, agents=a.agents)
     fleet = convoy_fleet.Fleet(os.path.join(a.out, "processes"), a.domain, mission=a.mission,
-                               warp=a.warp, agents=a.agents, vehicles=vehicles)
+                               warp=a.warp, agents=a.agents, vehicles=vehicles, secure=keystore)
     try:
-        print("demo: sim server, %d agents and the ground station on DDS domains %d/%d, warp %g"
-              % (len(fleet.vehicles), a.domain, a.domain + 1, a.warp), flush=True)
+        print("demo: sim server, %d agents and the ground station on DDS domains %d/%d, warp %g%s"
+              % (len(fleet.vehicles), a.domain, a.domain + 1, a.warp,
+                 ", secured from " + keystore if keystore else ""), flush=True)
         print("demo: " + convoy_fleet.run_convoy(fleet, log_path, laps=a.laps), flush=True)
         status = ["status", "--until-complete"]
         out = subprocess.DEVNULL if a.quiet else None

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
     }
     std::vector<std::string> roles = convoy::dds::all_roles();
     for (const auto& v : m.vehicles) dds.fleet_vehicles.push_back(v.name);
+    dds.default_identity(name);
     const auto qos = convoy::dds::QosLibrary::load(dds, roles);
     const auto network = convoy::dds::NetworkEmulation::from_options(dds, name);
     convoy::dds::Participant fleet(qos, dds.fleet_domain(),

@@ -38,7 +38,8 @@ GroundStation::GroundStation(const dds::DdsOptions& options)
       network_(dds::NetworkEmulation::from_options(options, network::kGroundStationHost)),
       participant_(std::make_unique<dds::Participant>(qos_, options.fleet_domain(), "convoy_gs",
                                                       discovery_.get(), network_.get())),
-      port_ptr_(std::make_unique<dds::DdsFleetPort>(*participant_, "gs")),
+      port_ptr_(std::make_unique<dds::DdsFleetPort>(*participant_, "gs",
+                                                    dds::FleetEndpoint::kGroundStation)),
       port_(*port_ptr_),
       clock_(std::make_unique<dds::ClockReader>(*participant_)) {}
 

@@ -91,6 +91,7 @@ class Station {
         for (const auto& v : mission_of(settings_).vehicles) dds.fleet_vehicles.push_back(v.name);
       } catch (const convoy::ConfigError&) {
       }
+      dds.default_identity("ground_station");
       gs_ = std::make_unique<GroundStation>(dds);
     }
     return *gs_;

@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
         convoy::mission::apply_options(convoy::mission::load_mission(mission_path), run_options);
     if (duration_s < 0.0) duration_s = m.duration_s;
     for (const auto& v : m.vehicles) dds.fleet_vehicles.push_back(v.name);
+    dds.default_identity("sim_server");
     const auto qos = convoy::dds::QosLibrary::load(
         dds, {convoy::dds::kRoleNavigation, convoy::dds::kRoleThrusterCommand,
               convoy::dds::kRoleSimClock});

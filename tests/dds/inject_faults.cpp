@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   namespace d = convoy::dds;
   try {
+    dds.default_identity("inject_faults");
     const auto qos = d::QosLibrary::load(dds, d::all_roles());
     const auto network = d::NetworkEmulation::from_options(dds, "inject_faults");
     d::Participant fleet(qos, dds.fleet_domain(), "inject_faults", nullptr, network.get());

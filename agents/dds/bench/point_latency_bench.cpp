@@ -34,7 +34,7 @@ int follower(const convoy::dds::QosLibrary& qos, const convoy::dds::DdsOptions& 
   // Without a sim clock an emulated network runs at warp 1 from sim time 0.
   const auto network = convoy::dds::NetworkEmulation::from_options(dds, "ben");
   convoy::dds::Participant p(qos, dds.fleet_domain(), "latency_follower", nullptr, network.get());
-  convoy::dds::DdsFleetPort port(p, "ben");
+  convoy::dds::DdsFleetPort port(p, "ben", convoy::dds::FleetEndpoint::kVehicle);
   std::vector<double> latency_us;
   const double give_up = monotonic_s() + timeout_s;
   while (static_cast<int>(latency_us.size()) < count && monotonic_s() < give_up) {
@@ -79,6 +79,8 @@ int main(int argc, char** argv) {
   convoy::dds::add_dds_options(app, dds);
   CLI11_PARSE(app, argc, argv);
   try {
+    // The leader speaks as abe and the follower as ben (their enclaves under --secure).
+    dds.default_identity(as_follower ? "ben" : "abe");
     const auto qos = convoy::dds::QosLibrary::load(dds, convoy::dds::all_roles());
     if (as_follower) return follower(qos, dds, count, 60.0);
 
@@ -95,6 +97,7 @@ int main(int argc, char** argv) {
     if (!dds.network_scenario.empty()) {
       args.insert(args.end(), {"--network-scenario", dds.network_scenario});
     }
+    if (!dds.secure_keystore.empty()) args.insert(args.end(), {"--secure", dds.secure_keystore});
     std::vector<char*> cargs;
     for (auto& a : args) cargs.push_back(a.data());
     cargs.push_back(nullptr);
@@ -107,7 +110,7 @@ int main(int argc, char** argv) {
     {
       const auto network = convoy::dds::NetworkEmulation::from_options(dds, "abe");
       convoy::dds::Participant p(qos, dds.fleet_domain(), "latency_leader", nullptr, network.get());
-      convoy::dds::DdsFleetPort port(p, "abe");
+      convoy::dds::DdsFleetPort port(p, "abe", convoy::dds::FleetEndpoint::kVehicle);
       for (int i = 0; i < 500 && port.matched_point_readers() < 2; ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }

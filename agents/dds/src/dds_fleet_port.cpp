@@ -58,13 +58,17 @@ DdsFleetPort::DdsFleetPort(Participant& p, std::string self, FleetEndpoint endpo
   auto* bids = p.topic<convoy_idl::BidPubSubType>(kBidTopic);
   auto* status = p.topic<convoy_idl::ConvoyStatusPubSubType>(kConvoyStatusTopic);
   auto* commands = p.topic<convoy_idl::GroundCommandPubSubType>(kGroundCommandTopic);
-  point_w_ = p.writer(points, kRoleTrajectoryPoint);
-  error_w_ = p.writer(errors, kRoleNeighbourError);
-  report_w_ = p.writer(reports, kRoleNodeReport);
+  const bool vehicle = endpoint != FleetEndpoint::kGroundStation;
+  const bool ground = endpoint != FleetEndpoint::kVehicle;
+  if (vehicle) {
+    point_w_ = p.writer(points, kRoleTrajectoryPoint);
+    error_w_ = p.writer(errors, kRoleNeighbourError);
+    report_w_ = p.writer(reports, kRoleNodeReport);
+    bid_w_ = p.writer(bids, kRoleBid);
+    status_w_ = p.writer(status, kRoleConvoyStatus);
+  }
   task_w_ = p.writer(tasks, kRoleTask);
-  bid_w_ = p.writer(bids, kRoleBid);
-  status_w_ = p.writer(status, kRoleConvoyStatus);
-  command_w_ = p.writer(commands, kRoleGroundCommand);
+  if (ground) command_w_ = p.writer(commands, kRoleGroundCommand);
   point_r_ = p.reader(points, kRoleTrajectoryPoint);
   error_r_ = p.reader(errors, kRoleNeighbourError);
   report_r_ =
@@ -72,7 +76,7 @@ DdsFleetPort::DdsFleetPort(Participant& p, std::string self, FleetEndpoint endpo
                fdds::StatusMask::liveliness_changed() << fdds::StatusMask::subscription_matched());
   task_r_ = p.reader(tasks, kRoleTask);
   bid_r_ = p.reader(bids, kRoleBid);
-  if (endpoint == FleetEndpoint::kGroundStation) status_r_ = p.reader(status, kRoleConvoyStatus);
+  if (ground) status_r_ = p.reader(status, kRoleConvoyStatus);
   command_r_ = p.reader(commands, kRoleGroundCommand);
   for (fdds::DataReader* r :
        {point_r_, error_r_, report_r_, task_r_, bid_r_, status_r_, command_r_}) {
@@ -92,6 +96,10 @@ DdsFleetPort::~DdsFleetPort() {
 }
 
 void DdsFleetPort::flush_points() {
+  if (point_w_ == nullptr && !pending_points_.empty()) {
+    pending_points_.clear();
+    throw DdsError("dds: fleet endpoint '" + self_ + "' does not write trajectory_point");
+  }
   while (!pending_points_.empty()) {
     convoy_idl::TrajectoryPoint w = to_wire(pending_points_.front());
     if (point_w_->write(&w) != true) {
@@ -115,7 +123,11 @@ void DdsFleetPort::publish(const fleet::FleetMessage& message) {
   }
   std::uint32_t bytes = 0;
   bool written = false;
-  auto send = [&bytes, &written](fdds::DataWriter* writer, auto wire) {
+  auto send = [this, &bytes, &written, &message](fdds::DataWriter* writer, auto wire) {
+    if (writer == nullptr) {
+      throw DdsError("dds: fleet endpoint '" + self_ + "' does not write " +
+                     fleet::kind_name(message));
+    }
     written = writer->write(&wire);
     bytes = serialized_bytes(writer, wire);
   };
@@ -218,7 +230,7 @@ void DdsFleetPort::wait_for_acknowledgments(double timeout_s) {
   const eprosima::fastrtps::Duration_t d(static_cast<std::int32_t>(whole),
                                          static_cast<std::uint32_t>((timeout_s - whole) * 1e9));
   for (fdds::DataWriter* w : {point_w_, task_w_, bid_w_, command_w_})
-    w->wait_for_acknowledgments(d);
+    if (w != nullptr) w->wait_for_acknowledgments(d);
 }
 
 FleetPortCounters DdsFleetPort::counters() const {
@@ -228,6 +240,7 @@ FleetPortCounters DdsFleetPort::counters() const {
 
 int DdsFleetPort::matched_point_readers() const {
   fdds::PublicationMatchedStatus s;
+  if (point_w_ == nullptr) return 0;
   point_w_->get_publication_matched_status(s);
   return s.current_count;
 }

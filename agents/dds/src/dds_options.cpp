@@ -26,6 +26,11 @@ void add_dds_options(CLI::App& app, DdsOptions& o) {
                  "(missions/network/*.pbtxt); never the vehicle bus")
       ->envname("CONVOY_NETWORK_SCENARIO")
       ->check(CLI::ExistingFile);
+  app.add_option("--secure", o.secure_keystore,
+                 "run with DDS-Security from this keystore (scripts/make-keystore)")
+      ->envname("CONVOY_SECURE");
+  app.add_option("--identity", o.identity,
+                 "this process's enclave in the --secure keystore (default: its own name)");
 }
 
 }  // namespace convoy::dds

@@ -4,6 +4,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "convoy/dds/network_emulation.h"
+#include "convoy/dds/security.h"
 #include "convoy/dds/static_discovery.h"
 #include "convoy/dds/statistics_trim.h"
 
@@ -29,6 +30,7 @@ Participant::Participant(const QosLibrary& qos, const std::string& profile, int 
     throw DdsError("dds: participant profile '" + profile + "' not found in " + qos.file());
   }
   pq.name(name);
+  if (qos.enclave()) install_security(pq, *qos.enclave());
   if (network != nullptr) {
     network->install(pq);
     listener = network->listener(listener);

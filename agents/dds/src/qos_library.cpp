@@ -16,6 +16,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "convoy/common/validation.h"
+#include "convoy/dds/security.h"
 #include "convoy/dds/topics.h"
 
 namespace convoy::dds {
@@ -59,6 +60,9 @@ void DdsOptions::validate() const {
   if (participant_profile.empty()) {
     throw ConfigError("--participant-profile: must not be empty");
   }
+  if (!secure_keystore.empty() && identity.empty()) {
+    throw ConfigError("--identity: must be given with --secure " + secure_keystore);
+  }
 }
 
 QosLibrary QosLibrary::load(const DdsOptions& options, const std::vector<std::string>& roles) {
@@ -67,6 +71,10 @@ QosLibrary QosLibrary::load(const DdsOptions& options, const std::vector<std::st
   lib.set_ = options.qos_set;
   lib.participant_profile_ = options.participant_profile;
   lib.fleet_vehicles_ = options.fleet_vehicles;
+  if (!options.secure_keystore.empty()) {
+    lib.enclave_ = enclave_files(options.secure_keystore, options.identity);
+    check_enclave(*lib.enclave_);
+  }
   std::string source = "--qos";
   lib.file_ = options.qos_file;
   for (const char* env : {"FASTDDS_DEFAULT_PROFILES_FILE", "FASTRTPS_DEFAULT_PROFILES_FILE"}) {

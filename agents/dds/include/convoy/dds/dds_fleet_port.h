@@ -32,15 +32,20 @@ struct FleetPortCounters {
   std::map<std::string, std::uint64_t> published_by_kind;
 };
 
-/// What an endpoint listens to: a vehicle has no use for the others' convoy status (only the
-/// ground station shows it), and every reader it does not have is traffic it is not woken for.
-enum class FleetEndpoint { kVehicle, kGroundStation };
+/// What an endpoint listens to and writes. A vehicle has no use for the others' convoy status
+/// (only the ground station shows it), and every reader it does not have is traffic it is not
+/// woken for; it never writes ground commands. The ground station writes only tasks and
+/// ground commands. The writers are those the keystore's permissions grant the role
+/// (scripts/make-keystore), so the same port runs secured. kAll has every reader and writer:
+/// tools and tests that speak for several roles on an unsecured domain.
+enum class FleetEndpoint { kVehicle, kGroundStation, kAll };
 
 class DdsFleetPort : public fleet::FleetPort {
  public:
   /// `self` names this endpoint (a vehicle, or "gs"); `participant` must outlive the port.
+  /// publish() of a kind the endpoint has no writer for throws DdsError.
   DdsFleetPort(Participant& participant, std::string self,
-               FleetEndpoint endpoint = FleetEndpoint::kGroundStation);
+               FleetEndpoint endpoint = FleetEndpoint::kAll);
   ~DdsFleetPort() override;
 
   void publish(const fleet::FleetMessage& message) override;

@@ -23,6 +23,15 @@ struct DdsOptions {
   /// The fleet's vehicle names, set by each executable from its mission: a participant with
   /// static discovery (static_discovery.h) can match only the participants it knows of.
   std::vector<std::string> fleet_vehicles;
+  /// DDS-Security keystore (scripts/make-keystore, security.h); empty: unsecured.
+  std::string secure_keystore;
+  /// This process's enclave in the keystore; each executable defaults it to its own name
+  /// (the vehicle's, "sim_server", "ground_station") with default_identity().
+  std::string identity;
+
+  void default_identity(const std::string& name) {
+    if (identity.empty()) identity = name;
+  }
 
   int fleet_domain() const { return domain; }
   int bus_domain() const { return domain + 1; }
@@ -30,9 +39,9 @@ struct DdsOptions {
   void validate() const;
 };
 
-/// Adds --qos, --qos-set, --participant-profile, --domain and --network-scenario to app.
-/// Defaults come from the environment when set: CONVOY_QOS_SET, CONVOY_PARTICIPANT_PROFILE,
-/// CONVOY_DOMAIN, CONVOY_NETWORK_SCENARIO.
+/// Adds --qos, --qos-set, --participant-profile, --domain, --network-scenario, --secure and
+/// --identity to app. Defaults come from the environment when set: CONVOY_QOS_SET,
+/// CONVOY_PARTICIPANT_PROFILE, CONVOY_DOMAIN, CONVOY_NETWORK_SCENARIO, CONVOY_SECURE.
 void add_dds_options(CLI::App& app, DdsOptions& options);
 
 }  // namespace convoy::dds

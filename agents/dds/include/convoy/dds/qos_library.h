@@ -9,10 +9,12 @@
 // fleet participant (a narrow radio changes its transport and timing, never the vehicle bus's).
 // Every failure is a ConfigError naming the file and the profile.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "convoy/dds/dds_options.h"
+#include "convoy/dds/security.h"
 
 namespace convoy::dds {
 
@@ -31,6 +33,9 @@ class QosLibrary {
   const std::string& fleet_participant_profile() const { return fleet_participant_profile_; }
   /// The fleet's vehicle names (DdsOptions::fleet_vehicles).
   const std::vector<std::string>& fleet_vehicles() const { return fleet_vehicles_; }
+  /// The checked enclave every participant of this process is secured with (--secure); none:
+  /// unsecured.
+  const std::optional<EnclaveFiles>& enclave() const { return enclave_; }
   std::string writer_profile(const std::string& role) const;
   std::string reader_profile(const std::string& role) const;
 
@@ -41,6 +46,7 @@ class QosLibrary {
   std::string participant_profile_;
   std::string fleet_participant_profile_;
   std::vector<std::string> fleet_vehicles_;
+  std::optional<EnclaveFiles> enclave_;
 };
 
 /// The qos/convoy_qos.xml that ships with the project: next to build/bin (../../qos), in an
