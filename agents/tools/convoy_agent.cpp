@@ -126,23 +126,24 @@ int main(int argc, char** argv) {
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     const auto c = port.counters();
-    std::fprintf(stderr,
-                 "convoy_agent %s: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f ticks=%llu "
-                 "published=%llu published_bytes=%llu received=%llu rejected=%llu "
-                 "rejected_nav=%llu unknown_kind=%llu write_failures=%llu points_queued=%llu "
-                 "points_missing=%llu%s%s\n",
-                 name.c_str(), first_stamp_s < 0.0 ? 0.0 : last_stamp_s - first_stamp_s, wall_s,
-                 convoy::process_cpu_seconds(), static_cast<unsigned long long>(ticks),
-                 static_cast<unsigned long long>(c.published),
-                 static_cast<unsigned long long>(c.published_bytes),
-                 static_cast<unsigned long long>(c.received),
-                 static_cast<unsigned long long>(agent.rejected().total()),
-                 static_cast<unsigned long long>(link.rejected()),
-                 static_cast<unsigned long long>(c.unknown_kind),
-                 static_cast<unsigned long long>(c.write_failures + link.write_failures()),
-                 static_cast<unsigned long long>(agent.snapshot().points_queued),
-                 static_cast<unsigned long long>(agent.snapshot().points_missing),
-                 network ? " " : "", network ? network->stats().c_str() : "");
+    std::fprintf(
+        stderr,
+        "convoy_agent %s: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f ticks=%llu "
+        "published=%llu published_bytes=%llu received=%llu rejected=%llu "
+        "rejected_nav=%llu unknown_kind=%llu forged=%llu write_failures=%llu points_queued=%llu "
+        "points_missing=%llu%s%s\n",
+        name.c_str(), first_stamp_s < 0.0 ? 0.0 : last_stamp_s - first_stamp_s, wall_s,
+        convoy::process_cpu_seconds(), static_cast<unsigned long long>(ticks),
+        static_cast<unsigned long long>(c.published),
+        static_cast<unsigned long long>(c.published_bytes),
+        static_cast<unsigned long long>(c.received),
+        static_cast<unsigned long long>(agent.rejected().total()),
+        static_cast<unsigned long long>(link.rejected()),
+        static_cast<unsigned long long>(c.unknown_kind), static_cast<unsigned long long>(c.forged),
+        static_cast<unsigned long long>(c.write_failures + link.write_failures()),
+        static_cast<unsigned long long>(agent.snapshot().points_queued),
+        static_cast<unsigned long long>(agent.snapshot().points_missing), network ? " " : "",
+        network ? network->stats().c_str() : "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "convoy_agent: %s\n", e.what());
     return 1;

@@ -31,15 +31,16 @@ std::set<std::string> vehicles_reading(const dds::DiscoveryTracker& discovery,
 
 }  // namespace
 
-GroundStation::GroundStation(const dds::DdsOptions& options)
+GroundStation::GroundStation(const dds::DdsOptions& options, bool writes)
     : options_(options),
       qos_(dds::QosLibrary::load(options, gs_roles())),
       discovery_(std::make_unique<dds::DiscoveryTracker>()),
       network_(dds::NetworkEmulation::from_options(options, network::kGroundStationHost)),
       participant_(std::make_unique<dds::Participant>(qos_, options.fleet_domain(), "convoy_gs",
                                                       discovery_.get(), network_.get())),
-      port_ptr_(std::make_unique<dds::DdsFleetPort>(*participant_, "gs",
-                                                    dds::FleetEndpoint::kGroundStation)),
+      port_ptr_(std::make_unique<dds::DdsFleetPort>(
+          *participant_, "gs",
+          writes ? dds::FleetEndpoint::kGroundStation : dds::FleetEndpoint::kObserver)),
       port_(*port_ptr_),
       clock_(std::make_unique<dds::ClockReader>(*participant_)) {}
 

@@ -82,7 +82,10 @@ convoy::mission::MissionConfig mission_of(const Settings& s);
 class Station {
  public:
   explicit Station(const Settings& s) : settings_(s) {}
-  GroundStation& get() {
+  /// `writes`: the command sends tasks or ground commands; a node made for listening only is
+  /// made again when a later console command writes.
+  GroundStation& get(bool writes = true) {
+    if (gs_ && writes && !writes_) gs_.reset();
     if (!gs_) {
       // The fleet's names, for static discovery (a command that needs no mission still runs
       // without them: the participant says so if its profile needs them).
@@ -92,7 +95,8 @@ class Station {
       } catch (const convoy::ConfigError&) {
       }
       dds.default_identity("ground_station");
-      gs_ = std::make_unique<GroundStation>(dds);
+      gs_ = std::make_unique<GroundStation>(dds, writes);
+      writes_ = writes;
     }
     return *gs_;
   }
@@ -100,6 +104,7 @@ class Station {
  private:
   Settings settings_;
   std::unique_ptr<GroundStation> gs_;
+  bool writes_ = false;
 };
 
 convoy::mission::MissionConfig mission_of(const Settings& s) {
@@ -244,7 +249,7 @@ int task_convoy(Station& station, const Settings& s, const TaskArgs& a) {
 }
 
 int status(Station& station, const StatusArgs& a) {
-  GroundStation& gs = station.get();
+  GroundStation& gs = station.get(false);
   convoy::gs::StatusBoard board;
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   auto next = std::chrono::steady_clock::now() +
@@ -266,7 +271,7 @@ int status(Station& station, const StatusArgs& a) {
 // One line "SIM_S WARP" per period while the sim clock runs: the kernel network back-end
 // schedules the scenario's phases on it.
 int clock(Station& station, const StatusArgs& a) {
-  GroundStation& gs = station.get();
+  GroundStation& gs = station.get(false);
   double last = -1.0;
   while (!convoy::shutdown_requested()) {
     const double now = gs.now_s(60.0);
@@ -282,7 +287,7 @@ int clock(Station& station, const StatusArgs& a) {
 
 int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
   const auto m = mission_of(s);
-  GroundStation& gs = station.get();
+  GroundStation& gs = station.get(false);
   const double start_s = gs.now_s(60.0);
   convoy::log::LogHeader h;
   h.set_mission(s.mission_path);
@@ -312,11 +317,13 @@ int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
   writer.close();
   std::fprintf(stderr, "convoy_gs: logged %llu records to %s\n",
                static_cast<unsigned long long>(writer.records()), a.out.c_str());
-  std::fprintf(stderr, "convoy_gs: stats sim_s=%.1f cpu_s=%.3f records=%llu rejected=%llu%s%s\n",
-               gs.now_s() - start_s, convoy::process_cpu_seconds(),
-               static_cast<unsigned long long>(writer.records()),
-               static_cast<unsigned long long>(gs.rejected().total()), gs.network() ? " " : "",
-               gs.network() ? gs.network()->stats().c_str() : "");
+  std::fprintf(
+      stderr, "convoy_gs: stats sim_s=%.1f cpu_s=%.3f records=%llu rejected=%llu forged=%llu%s%s\n",
+      gs.now_s() - start_s, convoy::process_cpu_seconds(),
+      static_cast<unsigned long long>(writer.records()),
+      static_cast<unsigned long long>(gs.rejected().total()),
+      static_cast<unsigned long long>(gs.port_counters().forged), gs.network() ? " " : "",
+      gs.network() ? gs.network()->stats().c_str() : "");
   return 0;
 }
 

@@ -1,17 +1,26 @@
 # DDS adapters: QoS profiles and the fleet port between participants (own domains, loopback).
+# An extra argument names a second label. gtest_discover_tests cannot give a test two labels
+# (the list splits into two property arguments), so it is one label "dds_<extra>", which
+# ctest -L dds and ctest -L <extra> both select (-L takes a regular expression).
 function(convoy_dds_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE convoy_dds GTest::gtest GTest::gtest_main)
   convoy_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds)
+  set(label dds)
+  if(ARGN)
+    set(label dds_${ARGN})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endfunction()
 convoy_dds_test(test_dds_fleet_port test_dds_fleet_port.cpp)
 convoy_dds_test(test_qos_profiles test_qos_profiles.cpp)
-convoy_dds_test(test_network_emulation test_network_emulation.cpp)
+convoy_dds_test(test_network_emulation test_network_emulation.cpp network)
 convoy_dds_test(test_statistics_trim test_statistics_trim.cpp)
 convoy_dds_test(test_static_discovery test_static_discovery.cpp)
+convoy_dds_test(test_writer_identity test_writer_identity.cpp security)
+convoy_dds_test(test_security test_security.cpp security)
+target_compile_definitions(test_security PRIVATE CONVOY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(test_network_emulation PRIVATE convoy_network_scenario)
-set_tests_properties(${test_network_emulation_TESTS} PROPERTIES LABELS "dds;network")
 
 add_executable(inject_faults inject_faults.cpp)
 target_link_libraries(inject_faults PRIVATE convoy_dds CLI11::CLI11)
@@ -27,6 +36,14 @@ foreach(scenario nominal faults)
                        TIMEOUT 600 ENVIRONMENT
                        "CONVOY_BIN=${CMAKE_BINARY_DIR}/bin;CONVOY_TEST_WARP_SCALE=${CONVOY_TEST_WARP_SCALE}")
 endforeach()
+
+# DDS-Security end to end: a secured convoy attacked while it runs (tests/dds/test_security.py).
+add_test(NAME dds_security
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_security.py
+                 --out ${CMAKE_BINARY_DIR}/test-out/dds_security)
+set_tests_properties(dds_security PROPERTIES LABELS "dds;security;integration" RUN_SERIAL TRUE
+                     TIMEOUT 600 ENVIRONMENT
+                     "CONVOY_BIN=${CMAKE_BINARY_DIR}/bin;CONVOY_TEST_WARP_SCALE=${CONVOY_TEST_WARP_SCALE}")
 
 # The DDS executables' command lines and bad input, without a network.
 add_test(NAME dds_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_cli.sh ${CMAKE_BINARY_DIR}/bin

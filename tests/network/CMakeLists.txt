@@ -4,7 +4,7 @@ function(convoy_network_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   convoy_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;network")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit_network)  # -L unit and -L network
 endfunction()
 convoy_network_test(test_scenario test_scenario.cpp convoy_network)
 convoy_network_test(test_loss_process test_loss_process.cpp convoy_network)

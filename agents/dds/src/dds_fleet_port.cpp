@@ -7,6 +7,7 @@
 
 #include "convoy/dds/topics.h"
 #include "convoy/dds/wire.h"
+#include "convoy/dds/writer_identity.h"
 #include "convoy_typesPubSubTypes.h"
 
 namespace convoy::dds {
@@ -58,8 +59,9 @@ DdsFleetPort::DdsFleetPort(Participant& p, std::string self, FleetEndpoint endpo
   auto* bids = p.topic<convoy_idl::BidPubSubType>(kBidTopic);
   auto* status = p.topic<convoy_idl::ConvoyStatusPubSubType>(kConvoyStatusTopic);
   auto* commands = p.topic<convoy_idl::GroundCommandPubSubType>(kGroundCommandTopic);
-  const bool vehicle = endpoint != FleetEndpoint::kGroundStation;
-  const bool ground = endpoint != FleetEndpoint::kVehicle;
+  const bool vehicle = endpoint == FleetEndpoint::kVehicle || endpoint == FleetEndpoint::kAll;
+  const bool ground = endpoint == FleetEndpoint::kGroundStation || endpoint == FleetEndpoint::kAll;
+  const bool reads_status = endpoint != FleetEndpoint::kVehicle;
   if (vehicle) {
     point_w_ = p.writer(points, kRoleTrajectoryPoint);
     error_w_ = p.writer(errors, kRoleNeighbourError);
@@ -67,7 +69,7 @@ DdsFleetPort::DdsFleetPort(Participant& p, std::string self, FleetEndpoint endpo
     bid_w_ = p.writer(bids, kRoleBid);
     status_w_ = p.writer(status, kRoleConvoyStatus);
   }
-  task_w_ = p.writer(tasks, kRoleTask);
+  if (vehicle || ground) task_w_ = p.writer(tasks, kRoleTask);
   if (ground) command_w_ = p.writer(commands, kRoleGroundCommand);
   point_r_ = p.reader(points, kRoleTrajectoryPoint);
   error_r_ = p.reader(errors, kRoleNeighbourError);
@@ -76,7 +78,7 @@ DdsFleetPort::DdsFleetPort(Participant& p, std::string self, FleetEndpoint endpo
                fdds::StatusMask::liveliness_changed() << fdds::StatusMask::subscription_matched());
   task_r_ = p.reader(tasks, kRoleTask);
   bid_r_ = p.reader(bids, kRoleBid);
-  if (ground) status_r_ = p.reader(status, kRoleConvoyStatus);
+  if (reads_status) status_r_ = p.reader(status, kRoleConvoyStatus);
   command_r_ = p.reader(commands, kRoleGroundCommand);
   for (fdds::DataReader* r :
        {point_r_, error_r_, report_r_, task_r_, bid_r_, status_r_, command_r_}) {
@@ -158,27 +160,43 @@ std::vector<fleet::FleetMessage> DdsFleetPort::take_inbox() {
   flush_points();
   std::vector<fleet::FleetMessage> inbox;
   std::uint64_t unknown = 0;
-  auto add = [&inbox, &unknown](auto samples) {
-    for (const auto& s : samples) {
-      auto m = from_wire(s);
+  std::uint64_t forged = 0;
+  // Secured, a sample (or a dispose) counts only if its writer's certificate may have
+  // written it.
+  const auto authentic = [this, &forged](const fleet::FleetMessage& m,
+                                         const fdds::SampleInfo& info) {
+    if (!participant_.secured()) return true;
+    const auto who = participant_.writer_identity(info);
+    if (who && may_write(*who, m)) return true;
+    ++forged;
+    return false;
+  };
+  const auto accept = [&inbox, &authentic](fleet::FleetMessage&& m, const fdds::SampleInfo& info) {
+    if (authentic(m, info)) inbox.emplace_back(std::move(m));
+  };
+  auto add = [&accept, &unknown, this](auto* type, fdds::DataReader* reader) {
+    using Sample = typename std::remove_pointer_t<decltype(type)>::type;
+    std::vector<fdds::SampleInfo> infos;
+    const std::vector<Sample> samples = take_all<Sample>(reader, &participant_, &infos);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      auto m = from_wire(samples[i]);
       if constexpr (std::is_same_v<decltype(m), fleet::FleetMessage> ||
                     !requires { m.has_value(); }) {
-        inbox.emplace_back(std::move(m));
+        accept(fleet::FleetMessage(std::move(m)), infos[i]);
       } else if (m) {
-        inbox.emplace_back(std::move(*m));
+        accept(fleet::FleetMessage(std::move(*m)), infos[i]);
       } else {
         ++unknown;
       }
     }
   };
-  add(take_all<convoy_idl::TaskPubSubType::type>(task_r_, &participant_));
-  add(take_all<convoy_idl::BidPubSubType::type>(bid_r_, &participant_));
-  add(take_all<convoy_idl::TrajectoryPointPubSubType::type>(point_r_, &participant_));
-  add(take_all<convoy_idl::NeighbourErrorPubSubType::type>(error_r_, &participant_));
-  if (status_r_ != nullptr) {
-    add(take_all<convoy_idl::ConvoyStatusPubSubType::type>(status_r_, &participant_));
-  }
-  add(take_all<convoy_idl::GroundCommandPubSubType::type>(command_r_, &participant_));
+  add(static_cast<convoy_idl::TaskPubSubType*>(nullptr), task_r_);
+  add(static_cast<convoy_idl::BidPubSubType*>(nullptr), bid_r_);
+  add(static_cast<convoy_idl::TrajectoryPointPubSubType*>(nullptr), point_r_);
+  add(static_cast<convoy_idl::NeighbourErrorPubSubType*>(nullptr), error_r_);
+  if (status_r_ != nullptr)
+    add(static_cast<convoy_idl::ConvoyStatusPubSubType*>(nullptr), status_r_);
+  add(static_cast<convoy_idl::GroundCommandPubSubType*>(nullptr), command_r_);
 
   // Node reports by hand: their infos map writers to vehicles, and an instance whose writers
   // are all gone means that vehicle left.
@@ -187,26 +205,35 @@ std::vector<fleet::FleetMessage> DdsFleetPort::take_inbox() {
   while (report_r_->take_next_sample(&report, &info) == ReturnCode_t::RETCODE_OK) {
     if (participant_.is_own(info)) continue;
     if (info.valid_data) {
+      auto m = from_wire(report);
+      if (!m) {
+        ++unknown;
+        continue;
+      }
+      // A writer speaks for a vehicle (its liveliness is that vehicle's) only once authentic.
+      if (!authentic(*m, info)) continue;
       {
         std::lock_guard<std::mutex> lock(report_listener_->mutex);
         report_listener_->writers[info.publication_handle] = report.vehicle();
       }
-      if (auto m = from_wire(report)) {
-        inbox.emplace_back(std::move(*m));
-      } else {
-        ++unknown;
-      }
+      inbox.emplace_back(std::move(*m));
     } else if (info.instance_state != fdds::ALIVE_INSTANCE_STATE) {
       convoy_idl::NodeReport key;
-      if (report_r_->get_key_value(&key, info.instance_handle) == ReturnCode_t::RETCODE_OK) {
-        std::lock_guard<std::mutex> lock(report_listener_->mutex);
-        report_listener_->lost.push_back(key.vehicle());
+      if (report_r_->get_key_value(&key, info.instance_handle) != ReturnCode_t::RETCODE_OK) {
+        continue;
       }
+      // A forger's writer disposes the instance it wrote as it goes: not the vehicle leaving.
+      fleet::NodeReport gone;
+      gone.vehicle = key.vehicle();
+      if (!authentic(fleet::FleetMessage(gone), info)) continue;
+      std::lock_guard<std::mutex> lock(report_listener_->mutex);
+      report_listener_->lost.push_back(key.vehicle());
     }
   }
   std::lock_guard<std::mutex> lock(mutex_);
   counters_.received += inbox.size();
   counters_.unknown_kind += unknown;
+  counters_.forged += forged;
   return inbox;
 }
 

@@ -30,7 +30,11 @@ Participant::Participant(const QosLibrary& qos, const std::string& profile, int 
     throw DdsError("dds: participant profile '" + profile + "' not found in " + qos.file());
   }
   pq.name(name);
-  if (qos.enclave()) install_security(pq, *qos.enclave());
+  if (qos.enclave()) {
+    install_security(pq, *qos.enclave());
+    identities_ = std::make_unique<IdentityRegistry>(listener);
+    listener = identities_.get();
+  }
   if (network != nullptr) {
     network->install(pq);
     listener = network->listener(listener);
@@ -105,6 +109,11 @@ fdds::DataWriter* Participant::writer(fdds::Topic* topic, const std::string& rol
     q.endpoint().user_defined_id =
         static_cast<std::int16_t>(endpoint_user_id(role, true, static_index_));
   fdds::DataWriter* w = publisher_->create_datawriter(topic, q, listener, mask);
+  if (w == nullptr && qos_.enclave()) {
+    throw DdsError("dds: not permitted to write " + topic->get_name() + " by " +
+                   qos_.enclave()->permissions + " (or inconsistent QoS in profile '" + profile +
+                   "')");
+  }
   if (w == nullptr) {
     throw DdsError("dds: cannot create a writer on " + topic->get_name() + " with profile '" +
                    profile + "' from " + qos_.file() + " (inconsistent QoS?)");
@@ -124,11 +133,24 @@ fdds::DataReader* Participant::reader(fdds::Topic* topic, const std::string& rol
     q.endpoint().user_defined_id =
         static_cast<std::int16_t>(endpoint_user_id(role, false, static_index_));
   fdds::DataReader* r = subscriber_->create_datareader(topic, q, listener, mask);
+  if (r == nullptr && qos_.enclave()) {
+    throw DdsError("dds: not permitted to read " + topic->get_name() + " by " +
+                   qos_.enclave()->permissions + " (or inconsistent QoS in profile '" + profile +
+                   "')");
+  }
   if (r == nullptr) {
     throw DdsError("dds: cannot create a reader on " + topic->get_name() + " with profile '" +
                    profile + "' from " + qos_.file() + " (inconsistent QoS?)");
   }
   return r;
+}
+
+std::optional<WriterIdentity> Participant::writer_identity(const fdds::SampleInfo& info) const {
+  if (!identities_) return std::nullopt;
+  // The writer's handle is set for disposes too, whose sample identity may not be.
+  eprosima::fastrtps::rtps::GUID_t writer;
+  eprosima::fastrtps::rtps::iHandle2GUID(writer, info.publication_handle);
+  return identities_->find(writer.guidPrefix);
 }
 
 bool Participant::is_own(const fdds::SampleInfo& info) const {

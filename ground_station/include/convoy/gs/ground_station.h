@@ -18,7 +18,9 @@ namespace convoy::gs {
 
 class GroundStation {
  public:
-  explicit GroundStation(const dds::DdsOptions& options);
+  /// `writes`: false for a node that only listens (status, log), which then needs no permission
+  /// to write tasks or ground commands under --secure (an observer's certificate).
+  explicit GroundStation(const dds::DdsOptions& options, bool writes = true);
 
   /// Sim time now; waits up to timeout_s of wall time for the first clock sample and throws
   /// std::runtime_error when none comes (no sim server on this domain).
@@ -28,6 +30,8 @@ class GroundStation {
   /// counted, never shown, logged or reported.
   std::vector<fleet::FleetMessage> poll(double timeout_s);
   const fleet::RejectCounters& rejected() const { return rejected_; }
+  /// The fleet port's counters (dds_fleet_port.h), e.g. forged samples dropped under --secure.
+  dds::FleetPortCounters port_counters() const { return port_.counters(); }
   void publish(const fleet::FleetMessage& message) { port_.publish(message); }
   /// Waits (wall time) until every matched reader acknowledged what was published, or timeout.
   void flush(double timeout_s);

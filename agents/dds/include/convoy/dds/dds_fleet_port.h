@@ -29,6 +29,9 @@ struct FleetPortCounters {
   std::uint64_t write_failures = 0;
   /// Samples with an enum value this build does not know (a newer peer, or garbage): dropped.
   std::uint64_t unknown_kind = 0;
+  /// Secured: samples whose writer's certificate may not have written them (a vehicle keying
+  /// a sample with another's name, a waypoint task not from a ground station): dropped.
+  std::uint64_t forged = 0;
   std::map<std::string, std::uint64_t> published_by_kind;
 };
 
@@ -36,9 +39,10 @@ struct FleetPortCounters {
 /// (only the ground station shows it), and every reader it does not have is traffic it is not
 /// woken for; it never writes ground commands. The ground station writes only tasks and
 /// ground commands. The writers are those the keystore's permissions grant the role
-/// (scripts/make-keystore), so the same port runs secured. kAll has every reader and writer:
-/// tools and tests that speak for several roles on an unsecured domain.
-enum class FleetEndpoint { kVehicle, kGroundStation, kAll };
+/// (scripts/make-keystore), so the same port runs secured. kObserver reads as the ground
+/// station does and writes nothing (a status or log under an observer's certificate). kAll
+/// has every reader and writer: tools and tests that speak for several roles, unsecured.
+enum class FleetEndpoint { kVehicle, kGroundStation, kObserver, kAll };
 
 class DdsFleetPort : public fleet::FleetPort {
  public:

@@ -4,6 +4,8 @@
 // topic and the profile, never return a null entity.
 
 #include <map>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,6 +21,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "convoy/dds/qos_library.h"
+#include "convoy/dds/writer_identity.h"
 
 namespace convoy::dds {
 class NetworkEmulation;
@@ -65,6 +68,12 @@ class Participant {
   /// True for samples this participant wrote itself (DDS delivers them to its own readers).
   bool is_own(const fdds::SampleInfo& info) const;
 
+  /// Secured (QosLibrary::enclave()): every remote participant was authenticated.
+  bool secured() const { return identities_ != nullptr; }
+  /// Secured: the authenticated identity of the participant that wrote `info`'s sample
+  /// (writer_identity.h); none if it is not known, or unsecured.
+  std::optional<WriterIdentity> writer_identity(const fdds::SampleInfo& info) const;
+
   fdds::DomainParticipant* get() const { return participant_; }
   const QosLibrary& qos() const { return qos_; }
 
@@ -80,6 +89,7 @@ class Participant {
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, fdds::Topic*> topics_;
+  std::unique_ptr<IdentityRegistry> identities_;  ///< secured only
   bool static_edp_ = false;  ///< endpoints are numbered by role (static_discovery.h)
   int static_index_ = 0;     ///< this participant's place in the fleet's names
 };
