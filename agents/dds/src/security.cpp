@@ -124,8 +124,7 @@ EnclaveFiles enclave_files(const std::string& keystore, const std::string& ident
   const fs::path dir = fs::path(keystore) / "enclaves" / identity;
   if (identity.empty() || !fs::is_directory(dir, ec)) {
     throw ConfigError("--secure: " + keystore + ": no enclave '" + identity +
-                      "' (scripts/make-keystore --enclave " + identity + ":ROLE " + keystore +
-                      ")");
+                      "' (scripts/make-keystore --enclave " + identity + ":ROLE " + keystore + ")");
   }
   EnclaveFiles f;
   f.dir = dir.string();
@@ -135,8 +134,8 @@ EnclaveFiles enclave_files(const std::string& keystore, const std::string& ident
   f.permissions_ca = (dir / "permissions_ca.cert.pem").string();
   f.governance = (dir / "governance.p7s").string();
   f.permissions = (dir / "permissions.p7s").string();
-  for (const std::string* file : {&f.identity_ca, &f.certificate, &f.private_key,
-                                  &f.permissions_ca, &f.governance, &f.permissions}) {
+  for (const std::string* file : {&f.identity_ca, &f.certificate, &f.private_key, &f.permissions_ca,
+                                  &f.governance, &f.permissions}) {
     if (!fs::is_regular_file(*file, ec)) throw ConfigError("--secure: " + *file + ": missing");
   }
   return f;
@@ -148,15 +147,12 @@ void check_enclave(const EnclaveFiles& files) {
   check_signed(files.permissions, files.permissions_ca);
 }
 
-void install_security(eprosima::fastdds::dds::DomainParticipantQos& qos,
-                      const EnclaveFiles& f) {
+void install_security(eprosima::fastdds::dds::DomainParticipantQos& qos, const EnclaveFiles& f) {
   auto& props = qos.properties().properties();
   auto add = [&props](const std::string& name, const std::string& value) {
     props.emplace_back(name, value);
   };
-  const auto file = [](const std::string& path) {
-    return "file://" + fs::absolute(path).string();
-  };
+  const auto file = [](const std::string& path) { return "file://" + fs::absolute(path).string(); };
   add("dds.sec.auth.plugin", "builtin.PKI-DH");
   add("dds.sec.auth.builtin.PKI-DH.identity_ca", file(f.identity_ca));
   add("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(f.certificate));

@@ -20,8 +20,8 @@ namespace convoy::dds {
 
 struct EnclaveFiles {
   std::string dir;
-  std::string identity_ca;     ///< CA that signed every identity
-  std::string certificate;     ///< this process's identity
+  std::string identity_ca;  ///< CA that signed every identity
+  std::string certificate;  ///< this process's identity
   std::string private_key;
   std::string permissions_ca;  ///< CA that signed governance and permissions
   std::string governance;      ///< S/MIME-signed governance document
@@ -39,7 +39,6 @@ EnclaveFiles enclave_files(const std::string& keystore, const std::string& ident
 void check_enclave(const EnclaveFiles& files);
 
 /// Adds the builtin security plugins and their file properties for `files` to `qos`.
-void install_security(eprosima::fastdds::dds::DomainParticipantQos& qos,
-                      const EnclaveFiles& files);
+void install_security(eprosima::fastdds::dds::DomainParticipantQos& qos, const EnclaveFiles& files);
 
 }  // namespace convoy::dds
