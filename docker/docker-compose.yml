@@ -23,14 +23,19 @@ x-convoy: &convoy
   networks:
     - fleet
 
+# A vehicle or the sim server that crashes is restarted (a malformed packet can crash Fast DDS
+# 2.9 before any check of ours, SECURITY.md); one that ends its run exits 0 and stays down.
+# Not the ground station: its exit status is the run's result.
 x-vehicle: &vehicle
   <<: *convoy
+  restart: on-failure
   depends_on:
     - sim_server
 
 services:
   sim_server:
     <<: *convoy
+    restart: on-failure
     build:
       context: ..
       dockerfile: docker/Dockerfile

@@ -8,26 +8,37 @@ vehicle, and the ground station's metrics (PTIC(all), I_s, I_t, collisions, form
   scripts/bench_dds.py --warp 10                 the five-vehicle stress circuit at warp 10
   scripts/bench_dds.py --warp 10 20 40 80 --laps 1   where the convoy stops behaving
   scripts/bench_dds.py --agents 10 20 --laps 1       larger fleets
+  scripts/bench_dds.py --secure --wire-bytes     secured, with the bytes on the wire counted
+With --wire-bytes (a scenario without impairment) or --network-scenario every fleet
+participant runs through the in-process emulation, which also counts the datagrams each
+sends: that figure includes RTPS headers, discovery, and under --secure the handshakes, MACs
+and encryption. "posted at" is when the task went out: the sim
+time at which every vehicle had discovered (and, secured, authenticated) all the others.
 """
 
 import argparse
 import json
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import convoy_fleet  # noqa: E402
 
 
-def one_run(warp, agents, laps, domain, out, profile):
+def one_run(warp, agents, laps, domain, out, profile, secure=None, scenario=None):
     names = ["abe", "ben", "cal", "deb", "eve"][:agents] + ["v%02d" % i
                                                             for i in range(6, agents + 1)]
-    work = os.path.join(out, "w%g_n%d" % (warp, agents))
+    work = os.path.join(out, "w%g_n%d%s" % (warp, agents, "_secure" if secure else ""))
+    keystore = None
+    if secure:
+        keystore = convoy_fleet.make_keystore(secure, agents=agents)
     fleet = convoy_fleet.Fleet(work, domain, warp=warp, agents=agents if agents != 5 else None,
-                               vehicles=names, participant_profile=profile)
+                               vehicles=names, participant_profile=profile, secure=keystore,
+                               network_scenario=scenario)
     log_path = os.path.join(work, "fleet.log")
     try:
-        convoy_fleet.run_convoy(fleet, log_path, laps=laps, hold_s=1.0 + 0.1 * agents)
+        posted = convoy_fleet.run_convoy(fleet, log_path, laps=laps, hold_s=1.0 + 0.1 * agents)
         fleet.wait("gs_log", timeout=3600)
     finally:
         fleet.stop()
@@ -36,12 +47,19 @@ def one_run(warp, agents, laps, domain, out, profile):
     cpu = sum(s.get("cpu_s", 0.0) for s in st.values())
     agents_st = [s for k, s in st.items() if k.startswith("agent_")]
     bps = [s["published_bytes"] / s["sim_s"] for s in agents_st if s.get("sim_s", 0) > 0]
+    wire = [s["net_sent_bytes"] / s["sim_s"] for s in agents_st
+            if s.get("sim_s", 0) > 0 and "net_sent_bytes" in s]
+    m = re.search(r"posted at t = ([\d.]+) s", posted)
     rep = convoy_fleet.report_json(log_path)
     return {"warp": warp, "agents": agents, "laps": laps, "sim_s": sim_s,
             "cpu_s": cpu, "cpu_s_per_sim_s": cpu / sim_s if sim_s else None,
             "sim_cpu_s": st.get("sim_server", {}).get("cpu_s"),
             "gs_cpu_s": st.get("gs_log", {}).get("cpu_s"),
             "bytes_per_s_per_vehicle": sum(bps) / len(bps) if bps else None,
+            "wire_bytes_per_s_per_vehicle": sum(wire) / len(wire) if wire else None,
+            "agent_cpu_s_per_sim_s": (sum(s.get("cpu_s", 0.0) for s in agents_st) / len(agents_st)
+                                      / sim_s if agents_st and sim_s else None),
+            "posted_s": float(m.group(1)) if m else None, "secure": bool(secure),
             "ptic_all": rep["all"]["ptic"], "I_s": rep["all"]["I_s"], "I_t": rep["all"]["I_t"],
             "collisions": rep["collisions"], "formed": rep["convoy_formed"],
             "chain": rep["chain"]}
@@ -54,22 +72,40 @@ def main():
     ap.add_argument("--laps", type=int, default=None)
     ap.add_argument("--domain", type=int, default=80)
     ap.add_argument("--participant-profile", default=None)
+    ap.add_argument("--secure", nargs="?", const="", default=None, metavar="KEYSTORE",
+                    help="run secured (default keystore: OUT/keystore, made if missing)")
+    ap.add_argument("--network-scenario", default=None,
+                    help="fleet network scenario for every process (counts the wire bytes)")
+    ap.add_argument("--wire-bytes", action="store_true",
+                    help="count the bytes on the wire through a scenario that impairs nothing")
     ap.add_argument("--out", default=os.path.join(convoy_fleet.OUT_ROOT, "bench_dds"))
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
     rows = []
+    if a.wire_bytes and not a.network_scenario:
+        os.makedirs(a.out, exist_ok=True)
+        a.network_scenario = os.path.join(a.out, "clean.pbtxt")
+        with open(a.network_scenario, "w") as f:
+            f.write('name: "clean"\ndescription: "no impairment: the emulation only counts"\n')
     for n in a.agents:
         for w in a.warp:
-            r = one_run(w, n, a.laps, a.domain, a.out, a.participant_profile)
+            secure = None
+            if a.secure is not None:
+                secure = a.secure or os.path.join(a.out, "keystore")
+            r = one_run(w, n, a.laps, a.domain, a.out, a.participant_profile, secure,
+                        a.network_scenario)
             rows.append(r)
             if not a.json:
                 print("warp %5.1f  N %3d  sim %6.0f s  CPU %6.1f s = %.4f CPU-s/sim-s  "
                       "(sim %.1f, gs %.1f)  %5.0f B/s/vehicle  PTIC(all) %4.0f%%  I_s %.2f  "
-                      "I_t %.2f  collisions %d  formed %s"
+                      "I_t %.2f  collisions %d  formed %s  posted at %.1f s%s%s"
                       % (w, n, r["sim_s"], r["cpu_s"], r["cpu_s_per_sim_s"] or 0,
                          r["sim_cpu_s"] or 0, r["gs_cpu_s"] or 0,
                          r["bytes_per_s_per_vehicle"] or 0, 100 * r["ptic_all"], r["I_s"],
-                         r["I_t"], r["collisions"], r["formed"]), flush=True)
+                         r["I_t"], r["collisions"], r["formed"], r["posted_s"] or -1,
+                         "  wire %.0f B/s/vehicle" % r["wire_bytes_per_s_per_vehicle"]
+                         if r["wire_bytes_per_s_per_vehicle"] else "",
+                         "  secured" if r["secure"] else ""), flush=True)
     if a.json:
         print(json.dumps({"runs": rows}))
 

@@ -57,6 +57,7 @@ add_subdirectory(gs)
 add_subdirectory(architecture)
 add_subdirectory(interop)
 add_subdirectory(install)
+add_subdirectory(fuzz)
 
 # The docker-compose five-agent run on podman (slow: builds an image; label "containers").
 add_test(NAME containers_compose COMMAND ${CMAKE_SOURCE_DIR}/tests/containers/test_compose.sh)

@@ -93,6 +93,13 @@ int main(int argc, char** argv) {
     bool last_halted = false;
     auto last_nav_wall = std::chrono::steady_clock::now();
     while (!convoy::shutdown_requested()) {
+      if (fleet.name_conflict()) {
+        std::fprintf(stderr,
+                     "convoy_agent: another %s is live on fleet domain %d and started first: a "
+                     "second fleet on this domain? (give each its own --domain)\n",
+                     convoy::dds::vehicle_participant_name(name).c_str(), dds.fleet_domain());
+        return 2;
+      }
       const auto nav = link.wait_nav(0.2);
       if (exit_idle_s > 0.0 && ticks > 0 &&
           std::chrono::steady_clock::now() - last_nav_wall >

@@ -271,6 +271,10 @@ FleetLog read_log(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("log: cannot open " + path);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_log(bytes, path);
+}
+
+FleetLog parse_log(const std::string& bytes, const std::string& path) {
   FleetLog log;
   google::protobuf::io::CodedInputStream coded(reinterpret_cast<const std::uint8_t*>(bytes.data()),
                                                static_cast<int>(bytes.size()));

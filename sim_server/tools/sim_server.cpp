@@ -136,7 +136,16 @@ int main(int argc, char** argv) {
     const auto wait_until = std::chrono::steady_clock::now() +
                             std::chrono::milliseconds(static_cast<long>(wait_agents_s * 1000));
     std::size_t connected = 0;
+    const auto second_server = [&] {
+      if (!bus.name_conflict() && !fleet.name_conflict()) return false;
+      std::fprintf(stderr,
+                   "sim_server: another sim_server is live on domains %d/%d and started first: "
+                   "a second fleet on these domains? (give each its own --domain)\n",
+                   dds.fleet_domain(), dds.bus_domain());
+      return true;
+    };
     while (!convoy::shutdown_requested() && std::chrono::steady_clock::now() < wait_until) {
+      if (second_server()) return 2;
       connected = 0;
       for (std::size_t i = 0; i < names.size(); ++i) connected += link.connected(i) ? 1 : 0;
       if (connected == names.size()) break;
@@ -168,6 +177,7 @@ int main(int argc, char** argv) {
         if (now_s - last_command_s[i] > stale_s) hulls.set_command(i, {0.0, 0.0});
       }
       for (long s = 0; s < steps_per_control; ++s) hulls.step();
+      if (control_step % 10 == 0 && second_server()) return 2;
       publish(++control_step);
       if (status_reader != nullptr && complete_s < 0.0 && control_step % 10 == 0) {
         for (const auto& st : convoy::dds::take_all<convoy_idl::ConvoyStatus>(status_reader)) {

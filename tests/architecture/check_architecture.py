@@ -127,7 +127,7 @@ def main():
         if t["type"] not in ("STATIC_LIBRARY", "SHARED_LIBRARY", "OBJECT_LIBRARY",
                              "INTERFACE_LIBRARY", "EXECUTABLE"):
             return False
-        return not name.startswith("test_") and not name.endswith("_fuzz")
+        return not name.startswith(("test_", "fuzz_")) and not name.endswith("_fuzz")
 
     errors = []
     for name in sorted(targets):

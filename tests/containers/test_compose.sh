@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # The docker-compose five-agent run, on podman + podman-compose (no Docker engine here):
 # builds the image offline from a local debian:bookworm-slim (made with debootstrap when
-# missing, and kept for the next run), runs docker/docker-compose.yml unchanged, and asserts
-# from the ground station's report: the convoy formed, all five vehicles reported,
-# PTIC(all) > 0, no collision. Removes the containers, network and images it made.
+# missing, and kept for the next run), runs docker/docker-compose.yml unchanged and then
+# secured (docker-compose.secure.yml over it, a keystore from scripts/make-keystore), and
+# asserts from each ground station's report: the convoy formed, all five vehicles reported,
+# PTIC(all) within 0.10 of convoy_bench on the same mission, no collision. Removes the
+# containers, network and images it made.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 cd "$root"
 export CONTAINERS_CONF="$root/docker/containers.conf"
 compose_file="$root/docker/docker-compose.yml"
 project="convoytest"
-out="$root/out/compose"
+out="$root/out/compose_test"
 started=$(date +%s)
 
 need=()
@@ -43,7 +45,7 @@ cleanup() {
 }
 trap cleanup EXIT
 
-rm -rf "$out"
+rm -rf "$out" "$root/out/compose-keystore"
 mkdir -p "$out"
 echo "test_compose: building the image" >&2
 # podman-compose 1.0 exits 0 when a build step fails: check that the image is there.
@@ -54,32 +56,65 @@ if ! podman-compose -p "$project" -f "$compose_file" build >"$out/build.log" 2>&
   exit 1
 fi
 built=$(date +%s)
-echo "test_compose: image built in $((built - started)) s; running the compose file" >&2
-podman-compose -p "$project" -f "$compose_file" up -d >"$out/up.log" 2>&1 ||
-  { cat "$out/up.log" >&2; exit 1; }
-gs="${project}_ground_station_1"
-code=$(timeout 900 podman wait "$gs") || { echo "test_compose: the run did not end" >&2; exit 1; }
-for c in $(podman ps -a --filter "label=io.podman.compose.project=$project" --format '{{.Names}}'); do
-  podman logs "$c" >"$out/$c.log" 2>&1 || true
-done
-ended=$(date +%s)
-echo "test_compose: run took $((ended - built)) s; ground station exit status $code" >&2
+echo "test_compose: image built in $((built - started)) s" >&2
 
-/usr/bin/python3 - "$out/report.json" "$code" <<'PY'
+# The same mission in one process, for the PTIC(all) the compose runs are held to.
+bench_ptic=$("$root/build/bin/convoy_bench" --policy pd_psc --json |
+  /usr/bin/python3 -c 'import json, sys; print(json.load(sys.stdin)["runs"][0]["all"]["ptic"])')
+echo "test_compose: convoy_bench PTIC(all) $bench_ptic" >&2
+
+# run_compose NAME COMPOSE_FILE...: runs the convoy, keeps every container's log in out/NAME/,
+# asserts from the ground station's report, and takes the containers down.
+failed=0
+run_compose() {
+  local name="$1"; shift
+  local files=()
+  for f in "$@"; do files+=(-f "$f"); done
+  local dir="$root/out/compose"
+  local t0; t0=$(date +%s)
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  podman-compose -p "$project" "${files[@]}" up -d >"$out/up_$name.log" 2>&1 ||
+    { cat "$out/up_$name.log" >&2; return 1; }
+  local gs="${project}_ground_station_1" code
+  code=$(timeout 900 podman wait "$gs") || { echo "test_compose: $name: the run did not end" >&2; code=timeout; }
+  mkdir -p "$out/$name"
+  for c in $(podman ps -a --filter "label=io.podman.compose.project=$project" --format '{{.Names}}'); do
+    podman logs "$c" >"$out/$name/$c.log" 2>&1 || true
+  done
+  podman-compose -p "$project" "${files[@]}" down >/dev/null 2>&1 || true
+  podman network rm -f "${project}_fleet" >/dev/null 2>&1 || true
+  cp "$dir"/report.json "$out/$name/" 2>/dev/null || true
+  echo "test_compose: $name: run took $(( $(date +%s) - t0 )) s; ground station exit status $code" >&2
+  /usr/bin/python3 - "$out/$name/report.json" "$code" "$bench_ptic" "$name" <<'PY' || failed=1
 import json, sys
-r = json.load(open(sys.argv[1]))["runs"][0]
+TOLERANCE = 0.10  # |PTIC(all) in containers - convoy_bench's|, two laps over UDP at warp 10
 fails = []
 def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
+    print(("ok   " if ok else "FAIL ") + sys.argv[4] + ": " + what)
     if not ok:
         fails.append(what)
+try:
+    r = json.load(open(sys.argv[1]))["runs"][0]
+except (OSError, ValueError, KeyError, IndexError) as e:
+    check(False, "a report from the ground station (%s)" % e)
+    sys.exit(1)
+bench = float(sys.argv[3])
 check(sys.argv[2] == "0", "ground station exit status 0 (convoy formed)")
 check(r["convoy_formed"], "the convoy formed by auction: " + " > ".join(r["chain"]))
 check(sorted(r["chain"]) == ["abe", "ben", "cal", "deb", "eve"], "all five vehicles reported")
-check(r["all"]["ptic"] > 0, "PTIC(all) = %.3f > 0" % r["all"]["ptic"])
+check(abs(r["all"]["ptic"] - bench) <= TOLERANCE,
+      "PTIC(all) %.3f within %.2f of convoy_bench's %.3f" % (r["all"]["ptic"], TOLERANCE, bench))
 check(r["collisions"] == 0, "no collision (min separation %.2f m)" % r["min_separation_m"])
-print("metrics: PTIC(all) %.3f, I_s %.3f, I_t %.3f" % (r["all"]["ptic"], r["all"]["I_s"],
-                                                      r["all"]["I_t"]))
+print("%s: PTIC(all) %.3f, I_s %.3f, I_t %.3f" % (sys.argv[4], r["all"]["ptic"], r["all"]["I_s"],
+                                                r["all"]["I_t"]))
 sys.exit(1 if fails else 0)
 PY
+}
+
+run_compose plain "$compose_file"
+# Secured: a keystore for the mission's vehicles, mounted into every container.
+"$root/scripts/make-keystore" "$root/out/compose-keystore" >/dev/null
+run_compose secure "$compose_file" "$root/docker/docker-compose.secure.yml"
 echo "test_compose: $(( $(date +%s) - started )) s wall in all" >&2
+exit $failed

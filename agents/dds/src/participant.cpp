@@ -1,6 +1,7 @@
 #include "convoy/dds/participant.h"
 
 #include <algorithm>
+#include <chrono>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "convoy/dds/network_emulation.h"
@@ -35,6 +36,12 @@ Participant::Participant(const QosLibrary& qos, const std::string& profile, int 
     identities_ = std::make_unique<IdentityRegistry>(listener);
     listener = identities_.get();
   }
+  const std::int64_t start_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                    std::chrono::system_clock::now().time_since_epoch())
+                                    .count();
+  pq.properties().properties().emplace_back(kStartProperty, std::to_string(start_ns), true);
+  name_guard_ = std::make_unique<NameGuard>(listener);
+  listener = name_guard_.get();
   if (network != nullptr) {
     network->install(pq);
     listener = network->listener(listener);
@@ -67,6 +74,10 @@ Participant::Participant(const QosLibrary& qos, const std::string& profile, int 
                    qos.file());
   }
   if (network != nullptr) network->learn_self(participant_->guid().guidPrefix);
+  NameClaim self{name, start_ns, {}};
+  std::copy(std::begin(participant_->guid().guidPrefix.value),
+            std::end(participant_->guid().guidPrefix.value), self.prefix.begin());
+  name_guard_->set_self(self);
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {

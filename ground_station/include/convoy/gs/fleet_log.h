@@ -56,5 +56,7 @@ void set_header_policy(convoy::log::LogHeader& header, behaviours::Policy policy
 /// std::runtime_error naming the file and the record number; a last record cut short is
 /// dropped and flagged `truncated`.
 FleetLog read_log(const std::string& path);
+/// The same over the bytes of a log; errors name `source` as read_log's name the path.
+FleetLog parse_log(const std::string& bytes, const std::string& source);
 
 }  // namespace convoy::gs

@@ -20,6 +20,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "convoy/dds/name_guard.h"
 #include "convoy/dds/qos_library.h"
 #include "convoy/dds/writer_identity.h"
 
@@ -68,6 +69,10 @@ class Participant {
   /// True for samples this participant wrote itself (DDS delivers them to its own readers).
   bool is_own(const fdds::SampleInfo& info) const;
 
+  /// A live participant of this one's name that started earlier (name_guard.h): this one
+  /// should not go on. None so far.
+  std::optional<NameClaim> name_conflict() const { return name_guard_->conflict(); }
+
   /// Secured (QosLibrary::enclave()): every remote participant was authenticated.
   bool secured() const { return identities_ != nullptr; }
   /// Secured: the authenticated identity of the participant that wrote `info`'s sample
@@ -90,6 +95,7 @@ class Participant {
   fdds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, fdds::Topic*> topics_;
   std::unique_ptr<IdentityRegistry> identities_;  ///< secured only
+  std::unique_ptr<NameGuard> name_guard_;
   bool static_edp_ = false;  ///< endpoints are numbered by role (static_discovery.h)
   int static_index_ = 0;     ///< this participant's place in the fleet's names
 };
