@@ -288,6 +288,16 @@ def run_convoy(fleet, log_path, laps=None, start_vehicles=None, hold_s=1.0, task
     return text.strip()
 
 
+def domain_peers(domain, secure=None, wait_s=1.5):
+    """The fleet participants heard on `domain` (convoy_gs peers): agent_*, sim_server_clock."""
+    argv = [os.path.join(BIN, "convoy_gs"), "--domain", str(domain)]
+    if secure:
+        argv += ["--secure", secure]
+    r = subprocess.run(argv + ["peers", "--wait-s", str(wait_s)], capture_output=True, text=True,
+                       timeout=60, cwd=ROOT)
+    return [n for n in r.stdout.split() if n.startswith("agent_") or n == "sim_server_clock"]
+
+
 def make_keystore(keystore, mission=DEFAULT_MISSION, agents=None, extra=()):
     """Makes or completes the keystore for the fleet (scripts/make-keystore); returns it."""
     argv = [os.path.join(ROOT, "scripts", "make-keystore"), "--mission", mission]

@@ -32,8 +32,9 @@ def main():
     ap.add_argument("--warp", type=float, default=10.0, help="sim seconds per wall second")
     ap.add_argument("--laps", type=int, default=None, help="laps (default: the mission's)")
     ap.add_argument("--agents", type=int, default=None, help="vehicles (default: the mission's 5)")
-    ap.add_argument("--domain", type=int, default=int(os.environ.get("CONVOY_DOMAIN", "0")),
-                    help="fleet DDS domain (the vehicle bus is domain + 1)")
+    ap.add_argument("--domain", type=int, default=None,
+                    help="fleet DDS domain (the vehicle bus is domain + 1); default: "
+                         "$CONVOY_DOMAIN, else the first free one of 0, 2, 4, ...")
     ap.add_argument("--out", default=os.path.join(convoy_fleet.OUT_ROOT, "demo"))
     ap.add_argument("--quiet", action="store_true", help="no live status table")
     ap.add_argument("--secure", nargs="?", const="", default=None, metavar="KEYSTORE",
@@ -51,6 +52,21 @@ def main():
     if a.secure is not None:
         keystore = convoy_fleet.make_keystore(a.secure or os.path.join(a.out, "keystore"),
                                               mission=a.mission, agents=a.agents)
+    # Another fleet on the domain would answer to the same vehicle names: find a free one.
+    asked = a.domain if a.domain is not None else os.environ.get("CONVOY_DOMAIN")
+    a.domain = int(asked) if asked is not None else 0
+    while True:
+        busy = convoy_fleet.domain_peers(a.domain, keystore)
+        if not busy:
+            break
+        if asked is not None or a.domain >= 230:
+            print("demo: fleet domain %d is busy (%s heard): another fleet runs there; pick a "
+                  "free one with --domain" % (a.domain, ", ".join(sorted(set(busy)))),
+                  file=sys.stderr)
+            return 1
+        print("demo: fleet domain %d is busy (another fleet runs there); trying %d"
+              % (a.domain, a.domain + 2), flush=True)
+        a.domain += 2
     fleet = convoy_fleet.Fleet(os.path.join(a.out, "processes"), a.domain, mission=a.mission,
                                warp=a.warp, agents=a.agents, vehicles=vehicles, secure=keystore)
     try:

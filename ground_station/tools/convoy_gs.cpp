@@ -270,6 +270,16 @@ int status(Station& station, const StatusArgs& a) {
 
 // One line "SIM_S WARP" per period while the sim clock runs: the kernel network back-end
 // schedules the scenario's phases on it.
+// Lists the participants heard on the fleet domain within wait_s, one name per line (agents
+// as agent_NAME, the sim server's fleet side as sim_server_clock), so that a script can see
+// whether a domain is taken before starting a fleet on it.
+int peers(Station& station, double wait_s) {
+  GroundStation& gs = station.get(false);
+  std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
+  for (const std::string& name : gs.peers()) std::printf("%s\n", name.c_str());
+  return 0;
+}
+
 int clock(Station& station, const StatusArgs& a) {
   GroundStation& gs = station.get(false);
   double last = -1.0;
@@ -493,6 +503,11 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
   ck->add_option("--period-s", ka.period_s, "wall seconds between lines")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 60.0));
+  double peers_wait_s = 1.5;
+  auto* pe = app.add_subcommand("peers", "list the participants heard on the fleet domain");
+  pe->add_option("--wait-s", peers_wait_s, "wall seconds to listen first")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 60.0));
   auto* lg = app.add_subcommand("log", "record every fleet topic to a protobuf log");
   lg->add_option("--out", la.out, "log file")->required();
   lg->add_flag("--until-complete", la.until_complete,
@@ -541,6 +556,7 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
   if (*st) return status(station, sa);
   if (*lg) return log_fleet(station, s, la);
   if (*ck) return clock(station, ka);
+  if (*pe) return peers(station, peers_wait_s);
   if (*rp) return report(ra);
   if (*dp) return dump(ra);
   if (*halt) return ground_command(station, s, convoy::fleet::GroundCommandKind::kHalt, ca);

@@ -157,6 +157,8 @@ int main(int argc, char** argv) {
     }
     // Give the agents' other participant (the fleet) the same moment to find its peers.
     if (connected > 0) std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // Agents of a running fleet connect at once: the other server must not see a clock from us.
+    if (second_server()) return 2;
     const auto wall_start = std::chrono::steady_clock::now();
     std::uint64_t control_step = 0;
     publish(control_step);

@@ -4,7 +4,9 @@ processes on this machine (loopback and shared memory only, domains of their own
 
   nominal  one lap: the convoy forms by auction, no collision, PTIC(all) within
            PTIC_TOLERANCE of convoy_bench on the same mission; malformed samples injected
-           mid-run are dropped and counted by every receiver, and nothing acts on them.
+           mid-run are dropped and counted by every receiver, and nothing acts on them; a
+           second agent abe and a second sim server started on the same domain (a second
+           fleet) each refuse with one line, and `convoy_gs peers` shows the domain taken.
   faults   a vehicle that starts late still gets the task and its points and joins; killing
            the ground station does not stop the convoy; killing a follower's target makes
            that follower re-target the vehicle ahead and close the gap.
@@ -73,6 +75,7 @@ def nominal(out, domain):
                               str(domain), "--vehicle", "abe", "--recipient", "deb",
                               "--rounds", "3"], capture_output=True, text=True, timeout=60)
         check(inj.returncode == 0, "malformed samples injected: " + inj.stdout.strip())
+        second_fleet(fleet, domain)
         fleet.wait("gs_log", timeout=600 / WARP * 20)
     finally:
         fleet.stop()
@@ -102,6 +105,21 @@ def nominal(out, domain):
           "abe dropped malformed navigation on its bus")
     check(stats.get("sim_server", {}).get("rejected_commands", 0) >= 1,
           "the sim server dropped malformed thruster commands")
+
+
+def second_fleet(fleet, domain):
+    """A second agent abe and a second sim server on the running fleet's domain."""
+    peers = convoy_fleet.domain_peers(domain)
+    check("agent_abe" in peers and "sim_server_clock" in peers,
+          "convoy_gs peers shows the domain taken (%s)" % ", ".join(sorted(set(peers))))
+    for argv, who in (([os.path.join(convoy_fleet.BIN, "convoy_agent"), "--name", "abe"], "agent"),
+                      ([os.path.join(convoy_fleet.BIN, "sim_server"), "--warp", "20", "--quiet"], "sim")):
+        r = subprocess.run(argv + ["--domain", str(domain)], capture_output=True, text=True,
+                           timeout=60, cwd=convoy_fleet.ROOT)
+        lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+        check(r.returncode == 2 and len(lines) == 1 and "started first" in lines[0],
+              "a second %s on the domain refuses (exit %d): %s"
+              % (who, r.returncode, " | ".join(lines)[:200]))
 
 
 def faults(out, domain):

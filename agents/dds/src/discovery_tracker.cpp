@@ -54,6 +54,13 @@ void DiscoveryTracker::on_subscriber_discovery(
   reader_owner_[guid] = printed(info.info.guid().guidPrefix);
 }
 
+std::multiset<std::string> DiscoveryTracker::participant_names() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::multiset<std::string> out;
+  for (const auto& [prefix, name] : names_) out.insert(name);
+  return out;
+}
+
 std::set<std::string> DiscoveryTracker::participants_reading(const std::string& topic) const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::set<std::string> out;

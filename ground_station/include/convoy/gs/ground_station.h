@@ -30,6 +30,8 @@ class GroundStation {
   /// counted, never shown, logged or reported.
   std::vector<fleet::FleetMessage> poll(double timeout_s);
   const fleet::RejectCounters& rejected() const { return rejected_; }
+  /// Every remote participant on the fleet domain now, by the name it gives itself.
+  std::multiset<std::string> peers() const { return discovery_->participant_names(); }
   /// The fleet port's counters (dds_fleet_port.h), e.g. forged samples dropped under --secure.
   dds::FleetPortCounters port_counters() const { return port_.counters(); }
   void publish(const fleet::FleetMessage& message) { port_.publish(message); }

@@ -22,6 +22,8 @@ class DiscoveryTracker : public eprosima::fastdds::dds::DomainParticipantListene
 
   /// Names of the remote participants with at least one reader on `topic` now.
   std::set<std::string> participants_reading(const std::string& topic) const;
+  /// Names of every remote participant alive now (as they name themselves: unchecked).
+  std::multiset<std::string> participant_names() const;
 
  private:
   using Prefix = std::string;  // a participant's GUID prefix, printed
