@@ -42,6 +42,9 @@ function(convoy_warnings target)
   # (GCC bug 105562), so that one warning stays a warning.
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                            -Wno-sign-conversion -Wno-error=maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")  # the fuzz build: that GCC warning is unknown
+    target_compile_options(${target} PRIVATE -Wno-unknown-warning-option)
+  endif()
   if(CONVOY_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

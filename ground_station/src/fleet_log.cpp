@@ -3,6 +3,7 @@
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/util/delimited_message_util.h>
 
+#include <cmath>
 #include <iterator>
 #include <limits>
 #include <optional>
@@ -306,7 +307,12 @@ FleetLog parse_log(const std::string& bytes, const std::string& path) {
     }
     LoggedMessage m;
     m.received_sim_s = r.received_sim_s();
-    if (from_record(r, m.message)) log.messages.push_back(std::move(m));
+    if (!from_record(r, m.message)) continue;
+    if (!std::isfinite(m.received_sim_s)) {
+      ++log.rejected.non_finite;
+      continue;
+    }
+    if (fleet::sanitize(m.message, log.rejected)) log.messages.push_back(std::move(m));
   }
   if (offset == 0) throw std::runtime_error("log: " + path + ": empty (not a convoy_gs log)");
   return log;

@@ -47,6 +47,8 @@ std::vector<std::string> order_at(const std::map<std::string, fleet::ConvoyStatu
 
 // Node reports come every 0.5 sim s: longer without one is a gap in the log.
 constexpr double kGapS = 2.0;
+// At most this many track samples in one report: twenty vehicles for 34 hours at 0.5 s.
+constexpr double kMaxTrackSamples = 5e6;
 
 }  // namespace
 
@@ -122,6 +124,14 @@ metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& opt
     for (const auto& [name, list] : reports) start_s = std::min(start_s, list.front().stamp_s);
   }
   if (end_s < 0.0) end_s = last_report_s;
+  // Every track is sampled over [start_s, end_s]: a log whose stamps span more than any run
+  // (a corrupt or hostile file) would take all memory; say so instead.
+  const double samples_per_track = (end_s - start_s) / options.sample_period_s;
+  if (!(samples_per_track * static_cast<double>(reports.size()) <= kMaxTrackSamples)) {
+    throw std::runtime_error("report: the log's stamps span " + std::to_string(start_s) + " to " +
+                             std::to_string(end_s) + " s for " + std::to_string(reports.size()) +
+                             " vehicles: more than any run (a corrupt log?)");
+  }
 
   metrics::RunResult r;
   r.policy = header_policy(log.header);
@@ -138,7 +148,10 @@ metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& opt
     if (it == reports.end()) return track;
     const auto& list = it->second;
     std::size_t j = 0;
-    for (double t = start_s; t <= end_s + 1e-9; t += options.sample_period_s) {
+    // By index: t += period would stand still at stamps too large for the period's bits.
+    for (std::size_t i = 0;; ++i) {
+      const double t = start_s + static_cast<double>(i) * options.sample_period_s;
+      if (!(t <= end_s + 1e-9)) break;
       while (j + 1 < list.size() && list[j + 1].stamp_s <= t) ++j;
       const fleet::NodeReport& a = list[j];
       const fleet::NodeReport& b = j + 1 < list.size() ? list[j + 1] : list[j];

@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <functional>
 #include <thread>
+#include <vector>
 
 #include "convoy/dds/dds_fleet_port.h"
 #include "convoy/dds/topics.h"
@@ -20,6 +24,7 @@ constexpr int kDomainEveryKind = 151;
 constexpr int kDomainBids = 152;
 constexpr int kDomainLost = 153;
 constexpr int kDomainUnknownKind = 154;
+constexpr int kDomainBadPayload = 160;
 
 QosLibrary test_qos() {
   return QosLibrary::load(DdsOptions{}, all_roles());
@@ -190,6 +195,66 @@ TEST(DdsFleetPort, ACommandOfAnUnknownKindIsDroppedAndCounted) {
   EXPECT_EQ(g->kind, fleet::GroundCommandKind::kHalt);
   EXPECT_EQ(g->command_id, 42u);
   EXPECT_EQ(abe.counters().unknown_kind, 1u);
+}
+
+// Writes raw bytes as the payload of a type name: what any participant on the domain can send.
+class RawType final : public fdds::TopicDataType {
+ public:
+  explicit RawType(const std::string& name) {
+    setName(name.c_str());
+    m_typeSize = 1024;
+    m_isGetKeyDefined = true;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    const auto* bytes = static_cast<std::vector<std::uint8_t>*>(data);
+    std::copy(bytes->begin(), bytes->end(), payload->data);
+    payload->length = static_cast<std::uint32_t>(bytes->size());
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
+    const auto* bytes = static_cast<std::vector<std::uint8_t>*>(data);
+    return [bytes] { return static_cast<std::uint32_t>(bytes->size()); };
+  }
+  void* createData() override { return new std::vector<std::uint8_t>(); }
+  void deleteData(void* data) override { delete static_cast<std::vector<std::uint8_t>*>(data); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool) override {
+    handle->value[0] = 1;  // one instance
+    return true;
+  }
+};
+
+// A payload that Fast CDR cannot read (an unknown encapsulation: fastddsgen's deserialize
+// throws, found by tests/fuzz/fuzz_wire) is dropped at the reader; the process goes on and
+// the next good sample arrives.
+TEST(DdsFleetPort, APayloadThatCannotBeReadIsDroppedAndTheReaderGoesOn) {
+  const QosLibrary qos = test_qos();
+  Participant pr(qos, kDomainBadPayload, "test_raw");
+  Participant pa(qos, kDomainBadPayload, "test_abe");
+  Participant pb(qos, kDomainBadPayload, "test_ben");
+  DdsFleetPort abe(pa, "abe");
+  DdsFleetPort ben(pb, "ben");
+  fdds::TypeSupport raw(new RawType(convoy_idl::NodeReportPubSubType().getName()));
+  ASSERT_EQ(raw.register_type(pr.get()), eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  fdds::Topic* topic =
+      pr.get()->create_topic(kNodeReportTopic, raw.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  ASSERT_NE(topic, nullptr);
+  fdds::DataWriter* w = pr.writer(topic, kRoleNodeReport);
+  fdds::PublicationMatchedStatus matched;
+  for (int i = 0; i < 300 && matched.current_count < 2; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    w->get_publication_matched_status(matched);
+  }
+  ASSERT_GE(matched.current_count, 2);
+  std::vector<std::uint8_t> bad = {0x00, 0x05, 0x00, 0x00, 4, 0, 0, 0, 'a', 'b', 'e', 0};
+  ASSERT_TRUE(w->write(&bad));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_NO_THROW(abe.take_inbox());
+  ben.publish(fleet::NodeReport{"ben", 1.0, 2.0, 45.0, 1.1, 13.5, fleet::Role::kFollower});
+  const auto got = collect(abe, 1, 5.0);
+  ASSERT_EQ(got.size(), 1u);
+  ASSERT_NE(std::get_if<fleet::NodeReport>(&got[0]), nullptr);
+  EXPECT_EQ(std::get<fleet::NodeReport>(got[0]).vehicle, "ben");
 }
 
 TEST(Wire, GroundCommandsAndStatusesCarryIdsTargetsAndActivities) {

@@ -18,7 +18,7 @@ namespace {
 using namespace eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-constexpr int kDomain = 155;
+constexpr int kDomain = 159;
 
 double seconds(const eprosima::fastrtps::Duration_t& d) {
   return static_cast<double>(d.seconds) + 1e-9 * static_cast<double>(d.nanosec);

@@ -6,17 +6,19 @@
 #include <cstdint>
 #include <cstring>
 
+#include "convoy/dds/guarded_type.h"
 #include "convoy/dds/wire.h"
 #include "convoy/fleet/sanitize.h"
 #include "convoy_typesPubSubTypes.h"
 
 namespace {
 
+// As the readers decode (Participant::topic registers the guarded type).
 template <class PubSub>
 bool decode(const std::uint8_t* data, std::size_t size, typename PubSub::type& out) {
-  PubSub type;
+  convoy::dds::GuardedPubSub<PubSub> type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
-  std::memcpy(payload.data, data, size);
+  if (size > 0) std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
   return type.deserialize(&payload, &out);
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -409,6 +410,26 @@ TEST(FleetLogFile, WrittenLogReadsBackHeaderAndRecordsInOrder) {
             (std::vector<std::string>{"cat", "bob"}));
   ASSERT_TRUE(std::holds_alternative<fleet::ConvoyStatus>(log.messages[2].message));
   EXPECT_EQ(std::get<fleet::ConvoyStatus>(log.messages[2].message).last_command_id, 0xDEADBEEFu);
+}
+
+// A log is a file: what a receiver drops (fleet::sanitize) is dropped again when it is read.
+TEST(FleetLogFile, RecordsAReceiverWouldDropAreDroppedAndCounted) {
+  const ScratchDir dir;
+  const std::string path = dir.file("edited.log");
+  {
+    LogWriter writer(path, header());
+    writer.write(node_report("abe", 1.0), 1.25);
+    fleet::NodeReport nan_report = node_report("ben", 2.0);
+    nan_report.x_m = std::numeric_limits<double>::quiet_NaN();
+    writer.write(nan_report, 2.25);
+    writer.write(node_report("bad name;rm", 3.0), 3.25);
+    writer.write(node_report("cal", 4.0), std::numeric_limits<double>::infinity());
+  }
+  const FleetLog log = read_log(path);
+  ASSERT_EQ(log.messages.size(), 1u);
+  EXPECT_EQ(std::get<fleet::NodeReport>(log.messages[0].message).vehicle, "abe");
+  EXPECT_EQ(log.rejected.non_finite, 2u);
+  EXPECT_EQ(log.rejected.bad_name, 1u);
 }
 
 TEST(FleetLogFile, WriterClosesTheFileWhenDestroyed) {

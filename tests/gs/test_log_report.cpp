@@ -135,6 +135,22 @@ TEST(LogReport, HeaderAndWindowFromTheWaypointTaskToTheRouteComplete) {
   }
 }
 
+// Stamps that span more than any run (a corrupt or hostile file) are refused, not sampled
+// until memory runs out.
+TEST(LogReport, ALogSpanningMoreThanAnyRunIsRefused) {
+  FleetLog log;  // no task and no route complete: the window is the reports' own
+  log.header = header(2);
+  add(log, report("a", 0.0, 0.0, kHeading_deg, kSpeed_mps, 1.0), 1.0);
+  add(log, report("b", 0.0, 7.0, kHeading_deg, kSpeed_mps, 1.0), 1.0);
+  add(log, report("a", 0.0, 0.0, kHeading_deg, kSpeed_mps, 1e12), 1e12);
+  try {
+    report_from_log(log);
+    FAIL() << "expected a runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("more than any run"), std::string::npos) << e.what();
+  }
+}
+
 TEST(LogReport, LongestConvoyChainGivesTheOrderAndTheTracks) {
   const metrics::RunResult r =
       report_from_log(straight_run({"a", "b", "c"}, {0.0, kRd_m, 2.0 * kRd_m}, 3));

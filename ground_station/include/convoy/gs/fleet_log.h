@@ -10,6 +10,7 @@
 
 #include "convoy/behaviours/params.h"
 #include "convoy/fleet/messages.h"
+#include "convoy/fleet/sanitize.h"
 #include "convoy_log.pb.h"
 
 namespace convoy::gs {
@@ -45,6 +46,9 @@ struct FleetLog {
   convoy::log::LogHeader header;
   std::vector<LoggedMessage> messages;
   bool truncated = false;  ///< the file ended inside a record (a writer killed mid-write)
+  /// Records dropped as a receiver drops such samples (fleet::sanitize, or a non-finite
+  /// receive time): a log is a file, and files get corrupted or edited.
+  fleet::RejectCounters rejected;
 };
 
 /// The policy a log header names: the typed field, else the text of an older log. Throws
@@ -54,7 +58,7 @@ void set_header_policy(convoy::log::LogHeader& header, behaviours::Policy policy
 
 /// Reads a whole log. A missing file, a file without a header or a corrupt record throws
 /// std::runtime_error naming the file and the record number; a last record cut short is
-/// dropped and flagged `truncated`.
+/// dropped and flagged `truncated`; records a receiver would drop are dropped and counted.
 FleetLog read_log(const std::string& path);
 /// The same over the bytes of a log; errors name `source` as read_log's name the path.
 FleetLog parse_log(const std::string& bytes, const std::string& source);

@@ -20,6 +20,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "convoy/dds/guarded_type.h"
 #include "convoy/dds/name_guard.h"
 #include "convoy/dds/qos_library.h"
 #include "convoy/dds/writer_identity.h"
@@ -52,11 +53,13 @@ class Participant {
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
-  /// The topic `topic_name` of the generated type PubSub (registered on first use).
+  /// The topic `topic_name` of the generated type PubSub (registered on first use, guarded:
+  /// guarded_type.h).
   template <class PubSub>
   fdds::Topic* topic(const std::string& topic_name) {
     PubSub probe;
-    return make_topic(topic_name, probe.getName(), [] { return fdds::TypeSupport(new PubSub()); });
+    return make_topic(topic_name, probe.getName(),
+                      [] { return fdds::TypeSupport(new GuardedPubSub<PubSub>()); });
   }
 
   fdds::DataWriter* writer(fdds::Topic* topic, const std::string& role,
