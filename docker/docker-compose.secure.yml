@@ -11,6 +11,8 @@
 x-secure: &secure
   environment:
     CONVOY_SECURE: /keystore
+    # The handshake's message is about 4 kB: convoy_participant_udp's 1400 B datagrams refuse it.
+    CONVOY_PARTICIPANT_PROFILE: convoy_participant_udp_secure
   volumes:
     - ../out/compose-keystore:/keystore:ro
 

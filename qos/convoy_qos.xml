@@ -48,6 +48,11 @@
         <maxMessageSize>1400</maxMessageSize>
       </transport_descriptor>
       <transport_descriptor>
+        <transport_id>convoy_udp_secure</transport_id>
+        <type>UDPv4</type>
+        <maxMessageSize>8192</maxMessageSize>
+      </transport_descriptor>
+      <transport_descriptor>
         <transport_id>convoy_local_narrow</transport_id>
         <type>UDPv4</type>
         <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
@@ -105,6 +110,24 @@
       <rtps>
         <userTransports>
           <transport_id>convoy_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>4</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- convoy_participant_udp for --secure: the DDS-Security handshake sends a certificate
+         and a permissions document in one message that Fast DDS 2.9 cannot fragment (about
+         4 kB), so its datagrams may be up to 8 kB (IP fragments them on the link). -->
+    <participant profile_name="convoy_participant_udp_secure">
+      <rtps>
+        <userTransports>
+          <transport_id>convoy_udp_secure</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>

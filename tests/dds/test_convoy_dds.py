@@ -65,6 +65,23 @@ def bench_ptic(laps):
     return json.loads(r.stdout)["runs"][0]
 
 
+def check_floors(log_path, label):
+    """The one-lap floors of a DDS run from its log: formed, no collision, PTIC(all) within
+    PTIC_TOLERANCE of convoy_bench on the same mission."""
+    dds = convoy_fleet.report_json(log_path)
+    bench = bench_ptic(1)
+    for name, r in ((label, dds), ("convoy_bench", bench)):
+        print("%-14s PTIC(all) %.3f  I_s %.3f  I_t %.3f  collisions %d  chain %s"
+              % (name + ":", r["all"]["ptic"], r["all"]["I_s"], r["all"]["I_t"],
+                 r["collisions"], " > ".join(r["chain"])))
+    check(dds["convoy_formed"], "%s: the convoy formed by auction" % label)
+    convoy_fleet.print_collisions(dds)
+    check(dds["collisions"] == 0, "%s: no collision" % label)
+    check(abs(dds["all"]["ptic"] - bench["all"]["ptic"]) <= PTIC_TOLERANCE,
+          "%s: PTIC(all) %.3f within %.2f of convoy_bench's %.3f"
+          % (label, dds["all"]["ptic"], PTIC_TOLERANCE, bench["all"]["ptic"]))
+
+
 def nominal(out, domain):
     fleet = convoy_fleet.Fleet(os.path.join(out, "processes"), domain, warp=WARP)
     log_path = os.path.join(out, "fleet.log")
@@ -79,20 +96,7 @@ def nominal(out, domain):
         fleet.wait("gs_log", timeout=600 / WARP * 20)
     finally:
         fleet.stop()
-    dds = convoy_fleet.report_json(log_path)
-    bench = bench_ptic(1)
-    print("DDS run:      PTIC(all) %.3f  I_s %.3f  I_t %.3f  collisions %d  chain %s"
-          % (dds["all"]["ptic"], dds["all"]["I_s"], dds["all"]["I_t"], dds["collisions"],
-             " > ".join(dds["chain"])))
-    print("convoy_bench: PTIC(all) %.3f  I_s %.3f  I_t %.3f  collisions %d  chain %s"
-          % (bench["all"]["ptic"], bench["all"]["I_s"], bench["all"]["I_t"],
-             bench["collisions"], " > ".join(bench["chain"])))
-    check(dds["convoy_formed"], "the convoy formed by auction over DDS")
-    convoy_fleet.print_collisions(dds)
-    check(dds["collisions"] == 0, "no collision")
-    check(abs(dds["all"]["ptic"] - bench["all"]["ptic"]) <= PTIC_TOLERANCE,
-          "PTIC(all) %.3f within %.2f of convoy_bench's %.3f"
-          % (dds["all"]["ptic"], PTIC_TOLERANCE, bench["all"]["ptic"]))
+    check_floors(log_path, "DDS run")
     stats = fleet.stats()
     for v in fleet.vehicles:
         s = stats.get("agent_" + v, {})

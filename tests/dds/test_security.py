@@ -2,8 +2,9 @@
 """DDS-Security attack tests: a secured five-vehicle convoy (scripts/make-keystore, --secure)
 on domains of its own, one lap at warp 20, attacked while it runs.
 
-  start-up   an expired certificate, one signed by another CA and an enclave that is not in
-             the keystore are each refused at start-up with one line naming the file and the
+  start-up   an expired certificate, one signed by another CA, an enclave that is not in the
+             keystore and a participant profile whose datagrams cannot carry the handshake
+             are each refused at start-up with one line naming the file or profile and the
              reason, exit non-zero.
   outsider   a participant without a certificate hears no sim clock, cannot halt the fleet,
              and its malformed samples reach nobody (no receiver even counts them).
@@ -29,7 +30,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "scripts"))
 import convoy_fleet  # noqa: E402
-from test_convoy_dds import WARP, PTIC_TOLERANCE, bench_ptic, check, wait_sim, FAILURES  # noqa: E402,E501
+from test_convoy_dds import WARP, FAILURES, check, check_floors, wait_sim  # noqa: E402
 
 MAKE_KEYSTORE = os.path.join(convoy_fleet.ROOT, "scripts", "make-keystore")
 
@@ -92,6 +93,9 @@ def start_up(ks, domain):
                    "certificate expired on", "an expired certificate")
     one_line_error(gs + ["--identity", "rogue", "status", "--once"],
                    "not signed by the identity CA", "a certificate of another CA")
+    one_line_error(gs + ["--participant-profile", "convoy_participant_udp", "status", "--once"],
+                   "the DDS-Security handshake needs about",
+                   "a profile whose datagrams cannot carry the handshake")
     one_line_error([os.path.join(convoy_fleet.BIN, "convoy_agent"), "--name", "abe", "--domain",
                     str(domain), "--secure", ks, "--identity", "nobody"],
                    "no enclave 'nobody'", "an enclave the keystore lacks")
@@ -152,17 +156,7 @@ def main():
     finally:
         fleet.stop()
 
-    dds = convoy_fleet.report_json(log_path)
-    bench = bench_ptic(1)
-    print("secured DDS run: PTIC(all) %.3f  I_s %.3f  collisions %d  chain %s"
-          % (dds["all"]["ptic"], dds["all"]["I_s"], dds["collisions"], " > ".join(dds["chain"])))
-    print("convoy_bench:    PTIC(all) %.3f  I_s %.3f" % (bench["all"]["ptic"], bench["all"]["I_s"]))
-    check(dds["convoy_formed"], "the secured convoy formed by auction")
-    convoy_fleet.print_collisions(dds)
-    check(dds["collisions"] == 0, "no collision")
-    check(abs(dds["all"]["ptic"] - bench["all"]["ptic"]) <= PTIC_TOLERANCE,
-          "PTIC(all) %.3f within %.2f of convoy_bench's %.3f"
-          % (dds["all"]["ptic"], PTIC_TOLERANCE, bench["all"]["ptic"]))
+    check_floors(log_path, "secured run")
     commands = convoy_fleet.dump_records(log_path, "ground_command")
     check(not commands, "no ground command reached the fleet (%d logged)" % len(commands))
     stats = fleet.stats()

@@ -51,17 +51,7 @@ void NameGuard::on_participant_discovery(fdds::DomainParticipant* participant,
     std::lock_guard<std::mutex> lock(mutex_);
     others_.erase(prefix);  // removed or dropped: gone
   }
-  if (next_ != nullptr) next_->on_participant_discovery(participant, std::move(info));
-}
-
-void NameGuard::on_subscriber_discovery(fdds::DomainParticipant* participant,
-                                        rtps::ReaderDiscoveryInfo&& info) {
-  if (next_ != nullptr) next_->on_subscriber_discovery(participant, std::move(info));
-}
-
-void NameGuard::on_publisher_discovery(fdds::DomainParticipant* participant,
-                                       rtps::WriterDiscoveryInfo&& info) {
-  if (next_ != nullptr) next_->on_publisher_discovery(participant, std::move(info));
+  ForwardingListener::on_participant_discovery(participant, std::move(info));
 }
 
 }  // namespace convoy::dds

@@ -23,6 +23,7 @@
 #include <fastdds/rtps/common/LocatorList.hpp>
 #include <fastdds/rtps/common/LocatorSelector.hpp>
 
+#include "convoy/dds/forwarding_listener.h"
 #include "convoy/dds/participant.h"
 #include "convoy/fleet/sanitize.h"
 #include "convoy/network/impairment.h"
@@ -371,11 +372,11 @@ bool ImpairedTransport::CloseInputChannel(const rtps::Locator_t& locator) {
 }  // namespace
 
 // Learns prefix -> host from discovery, then forwards to the participant's own listener.
-class NetworkEmulation::Listener final : public eprosima::fastdds::dds::DomainParticipantListener {
+class NetworkEmulation::Listener final : public ForwardingListener {
  public:
   Listener(std::shared_ptr<detail::EmulationState> state,
            eprosima::fastdds::dds::DomainParticipantListener* next)
-      : state_(std::move(state)), next_(next) {}
+      : ForwardingListener(next), state_(std::move(state)) {}
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 rtps::ParticipantDiscoveryInfo&& info) override {
@@ -392,20 +393,11 @@ class NetworkEmulation::Listener final : public eprosima::fastdds::dds::DomainPa
       }
     }
     // A removed participant keeps its host: a partitioned peer is still known when it is heard.
-    if (next_ != nullptr) next_->on_participant_discovery(participant, std::move(info));
-  }
-  void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
-                               rtps::ReaderDiscoveryInfo&& info) override {
-    if (next_ != nullptr) next_->on_subscriber_discovery(participant, std::move(info));
-  }
-  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
-                              rtps::WriterDiscoveryInfo&& info) override {
-    if (next_ != nullptr) next_->on_publisher_discovery(participant, std::move(info));
+    ForwardingListener::on_participant_discovery(participant, std::move(info));
   }
 
  private:
   std::shared_ptr<detail::EmulationState> state_;
-  eprosima::fastdds::dds::DomainParticipantListener* next_;
 };
 
 std::unique_ptr<NetworkEmulation> NetworkEmulation::from_options(const DdsOptions& options,

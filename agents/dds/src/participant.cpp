@@ -32,6 +32,7 @@ Participant::Participant(const QosLibrary& qos, const std::string& profile, int 
   }
   pq.name(name);
   if (qos.enclave()) {
+    check_handshake_fits(pq, *qos.enclave(), profile);
     install_security(pq, *qos.enclave());
     identities_ = std::make_unique<IdentityRegistry>(listener);
     listener = identities_.get();

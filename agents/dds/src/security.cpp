@@ -8,6 +8,7 @@
 #include <openssl/x509.h>
 #include <openssl/x509_vfy.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -145,6 +146,26 @@ void check_enclave(const EnclaveFiles& files) {
   check_certificate(files);
   check_signed(files.governance, files.permissions_ca);
   check_signed(files.permissions, files.permissions_ca);
+}
+
+void check_handshake_fits(const eprosima::fastdds::dds::DomainParticipantQos& qos,
+                          const EnclaveFiles& files, const std::string& profile) {
+  if (qos.transport().use_builtin_transports) return;  // UDP's default: 64 kB
+  std::error_code ec;
+  // Both documents, and about 1 kB of keys, challenges, signature and headers.
+  const auto need =
+      fs::file_size(files.certificate, ec) + fs::file_size(files.permissions, ec) + 1024;
+  std::uint32_t largest = 0;
+  for (const auto& t : qos.transport().user_transports) {
+    largest = std::max(largest, t->max_message_size());
+  }
+  if (largest < need) {
+    throw ConfigError("--secure: participant profile '" + profile + "' sends messages of at most " +
+                      std::to_string(largest) + " B, and the DDS-Security handshake needs about " +
+                      std::to_string(need) +
+                      " B in one message (use convoy_participant_udp_secure, or a larger "
+                      "maxMessageSize)");
+  }
 }
 
 void install_security(eprosima::fastdds::dds::DomainParticipantQos& qos, const EnclaveFiles& f) {

@@ -85,17 +85,7 @@ void IdentityRegistry::on_participant_discovery(fdds::DomainParticipant* partici
       identities_.erase(info.info.m_guid.guidPrefix);
     }
   }
-  if (next_ != nullptr) next_->on_participant_discovery(participant, std::move(info));
-}
-
-void IdentityRegistry::on_subscriber_discovery(fdds::DomainParticipant* participant,
-                                               rtps::ReaderDiscoveryInfo&& info) {
-  if (next_ != nullptr) next_->on_subscriber_discovery(participant, std::move(info));
-}
-
-void IdentityRegistry::on_publisher_discovery(fdds::DomainParticipant* participant,
-                                              rtps::WriterDiscoveryInfo&& info) {
-  if (next_ != nullptr) next_->on_publisher_discovery(participant, std::move(info));
+  ForwardingListener::on_participant_discovery(participant, std::move(info));
 }
 
 }  // namespace convoy::dds

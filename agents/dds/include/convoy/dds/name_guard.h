@@ -12,7 +12,7 @@
 #include <optional>
 #include <string>
 
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include "convoy/dds/forwarding_listener.h"
 
 namespace convoy::dds {
 
@@ -29,11 +29,11 @@ struct NameClaim {
 /// (on a tie, the lower GUID prefix keeps it). Pure.
 bool yields_to(const NameClaim& self, const NameClaim& other);
 
-/// Records the remote participants that claim this participant's name and forwards every
+/// Records the remote participants that claim this participant's name, and forwards every
 /// callback to `next` (may be null). Thread-safe.
-class NameGuard final : public eprosima::fastdds::dds::DomainParticipantListener {
+class NameGuard final : public ForwardingListener {
  public:
-  explicit NameGuard(eprosima::fastdds::dds::DomainParticipantListener* next) : next_(next) {}
+  using ForwardingListener::ForwardingListener;
 
   /// This participant's own claim, once it exists (its GUID is known after creation).
   void set_self(const NameClaim& self);
@@ -42,13 +42,8 @@ class NameGuard final : public eprosima::fastdds::dds::DomainParticipantListener
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
-  void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
-                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
-  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
-                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
 
  private:
-  eprosima::fastdds::dds::DomainParticipantListener* next_;
   mutable std::mutex mutex_;
   std::optional<NameClaim> self_;
   std::map<std::array<std::uint8_t, 12>, NameClaim> others_;  ///< every remote claim heard

@@ -38,6 +38,12 @@ EnclaveFiles enclave_files(const std::string& keystore, const std::string& ident
 /// 2020-01-02 00:00:00 UTC").
 void check_enclave(const EnclaveFiles& files);
 
+/// The PKI-DH handshake sends the certificate and the permissions document in one message,
+/// which Fast DDS 2.9 does not fragment: throws convoy::ConfigError naming the profile when
+/// every transport of `qos` carries smaller messages than it needs.
+void check_handshake_fits(const eprosima::fastdds::dds::DomainParticipantQos& qos,
+                          const EnclaveFiles& files, const std::string& profile);
+
 /// Adds the builtin security plugins and their file properties for `files` to `qos`.
 void install_security(eprosima::fastdds::dds::DomainParticipantQos& qos, const EnclaveFiles& files);
 

@@ -16,7 +16,9 @@
 #include <string>
 #include <string_view>
 
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/rtps/common/GuidPrefix_t.hpp>
+
+#include "convoy/dds/forwarding_listener.h"
 
 #include "convoy/fleet/messages.h"
 
@@ -38,23 +40,17 @@ bool may_write(const WriterIdentity& who, const fleet::FleetMessage& message);
 
 /// Learns each remote participant's identity from discovery and forwards every callback to
 /// `next` (may be null). Thread-safe: Fast DDS calls it from its own threads.
-class IdentityRegistry final : public eprosima::fastdds::dds::DomainParticipantListener {
+class IdentityRegistry final : public ForwardingListener {
  public:
-  explicit IdentityRegistry(eprosima::fastdds::dds::DomainParticipantListener* next)
-      : next_(next) {}
+  using ForwardingListener::ForwardingListener;
 
   /// The identity of the participant with this GUID prefix; none if unknown.
   std::optional<WriterIdentity> find(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
-  void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
-                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
-  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
-                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
 
  private:
-  eprosima::fastdds::dds::DomainParticipantListener* next_;
   mutable std::mutex mutex_;
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, WriterIdentity> identities_;
 };
