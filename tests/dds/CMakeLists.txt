@@ -39,10 +39,13 @@ foreach(scenario nominal faults)
 endforeach()
 
 # DDS-Security end to end: a secured convoy attacked while it runs (tests/dds/test_security.py).
+# A whole-system run with a dozen processes started and refused: like the network cells it is
+# left out of the sanitizer build (label "system"); the enclave and writer checks it rests on
+# run there as unit tests (test_security, test_writer_identity).
 add_test(NAME dds_security
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_security.py
                  --out ${CMAKE_BINARY_DIR}/test-out/dds_security)
-set_tests_properties(dds_security PROPERTIES LABELS "dds;security;integration" RUN_SERIAL TRUE
+set_tests_properties(dds_security PROPERTIES LABELS "dds;security;integration;system" RUN_SERIAL TRUE
                      TIMEOUT 600 ENVIRONMENT
                      "CONVOY_BIN=${CMAKE_BINARY_DIR}/bin;CONVOY_TEST_WARP_SCALE=${CONVOY_TEST_WARP_SCALE}")
 
