@@ -39,8 +39,10 @@ services:
     build:
       context: ..
       dockerfile: docker/Dockerfile
+    # The checkpoint lives in the container: restarted after a crash, the server resumes where
+    # it stopped; a new container (compose down, then up) is a new run.
     command: [sim_server, --mission, /usr/local/share/convoy-dds/missions/stress_circuit.pbtxt, --warp, "10",
-              --stop-when-complete, --wait-agents-s, "120"]
+              --stop-when-complete, --wait-agents-s, "120", --state-file, /tmp/sim_state.bin]
 
   abe:
     <<: *vehicle

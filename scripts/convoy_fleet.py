@@ -138,17 +138,18 @@ class Fleet:
             a += ["--agents", str(self.agents)]
         return a
 
-    def start_sim(self, duration_s=None):
+    def start_sim(self, duration_s=None, extra=(), key="sim_server"):
+        """Starts a sim server (`key` names its log: a restarted one gets its own)."""
         argv = [os.path.join(BIN, "sim_server"), "--warp", str(self.warp), "--quiet"]
         if duration_s:
             argv += ["--duration-s", str(duration_s)]
-        return self._start("sim_server", argv + self.mission_args() + self.common)
+        return self._start(key, argv + list(extra) + self.mission_args() + self.common)
 
-    def start_agent(self, name):
+    def start_agent(self, name, key=None):
         argv = [os.path.join(BIN, "convoy_agent"), "--name", name, "--verbose"]
         if self.policy:
             argv += ["--policy", self.policy]
-        return self._start("agent_" + name, argv + self.mission_args() + self.common)
+        return self._start(key or "agent_" + name, argv + self.mission_args() + self.common)
 
     def gs_argv(self, *args):
         argv = [os.path.join(BIN, "convoy_gs")] + self.mission_args() + self.common
@@ -176,6 +177,12 @@ class Fleet:
         if p.poll() is None:
             os.killpg(p.pid, sig)
         p.wait(timeout=20)
+
+    def running(self):
+        """Keys of the processes still running; the others with their exit codes."""
+        alive = [k for k, (p, _) in self.procs.items() if p.poll() is None]
+        gone = {k: p.returncode for k, (p, _) in self.procs.items() if p.returncode is not None}
+        return alive, gone
 
     def wait(self, key, timeout):
         p, _ = self.procs[key]
@@ -266,7 +273,8 @@ class Console:
         os.waitpid(self.pid, 0)
 
 
-def run_convoy(fleet, log_path, laps=None, start_vehicles=None, hold_s=1.0, task_at_s=1.0):
+def run_convoy(fleet, log_path, laps=None, start_vehicles=None, hold_s=1.0, task_at_s=1.0,
+               sim_extra=()):
     """Starts the sim server, the agents and a logging ground station, posts the waypoint task
     once every started vehicle hears all the others (and not before sim second task_at_s), and
     returns once the task is taken (the logger runs on until the route is complete)."""
@@ -277,7 +285,7 @@ def run_convoy(fleet, log_path, laps=None, start_vehicles=None, hold_s=1.0, task
         fleet.start_agent(v)
     fleet.start_gs("gs_log", "log", "--out", log_path, "--until-complete")
     time.sleep(hold_s)
-    fleet.start_sim()
+    fleet.start_sim(extra=sim_extra)
     # Sim second 1 is the mission's, as convoy_bench; the wait for discovery may make it later.
     args = ["task", "waypoint", "--at-s", str(task_at_s), "--wait-vehicles", str(len(started))]
     if laps:

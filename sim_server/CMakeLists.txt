@@ -4,7 +4,8 @@ add_library(convoy_hull
   hull/src/heron_params.cpp
   hull/src/environment.cpp
   hull/src/heron_hull.cpp
-  hull/src/hull_fleet.cpp)
+  hull/src/hull_fleet.cpp
+  hull/src/hull_checkpoint.cpp)
 target_include_directories(convoy_hull PUBLIC hull/include)
 target_link_libraries(convoy_hull PUBLIC convoy_common Eigen3::Eigen)
 convoy_warnings(convoy_hull)

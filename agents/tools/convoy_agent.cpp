@@ -2,10 +2,21 @@
 // (points, neighbour errors, node reports, tasks, bids, status, ground commands) and vehicle
 // bus (its hull's navigation in, thruster commands out). The autonomy is the same Agent as in
 // convoy_bench; it ticks once per navigation sample, on the sim server's clock.
+//
+// Navigation that stops (the sim server or the hull's sensors gone) leaves the frontseat alone
+// in charge: once the input is stale it commands zero thrust, sent on while the silence lasts,
+// and the autonomy carries on where it stopped when navigation comes back (a sim server
+// resumed from its checkpoint). A clock that comes back earlier than it stopped is a new sim
+// run: the agent starts afresh, as a new process under its own name.
 
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <chrono>
+
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <string>
 
@@ -21,7 +32,15 @@
 #include "convoy/mission/mission_loader.h"
 #include "convoy/mission/mission_options.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+/// run()'s answer when the sim clock has gone back (a new sim run): main() starts this
+/// program afresh, after every participant has left the domain cleanly.
+constexpr int kStartAfresh = -1;
+/// Wall time without navigation that is a stall of this machine, not a lost sensor.
+constexpr double kHiccupWallS = 0.5;
+
+int run(int argc, char** argv) {
   CLI::App app{"One convoy vehicle as a DDS participant"};
   std::string name;
   std::string mission_path = convoy::find_data_file("missions/stress_circuit.pbtxt");
@@ -83,7 +102,9 @@ int main(int argc, char** argv) {
     if (network) bus_clock = std::make_unique<convoy::dds::ClockReader>(bus);
     convoy::dds::DdsFleetPort port(fleet, name, convoy::dds::FleetEndpoint::kVehicle);
     convoy::dds::AgentBusLink link(bus, name);
-    convoy::agent::Agent agent(convoy::mission::agent_params_for(m, name), port);
+    const convoy::agent::AgentParams agent_params = convoy::mission::agent_params_for(m, name);
+    convoy::agent::Agent agent(agent_params, port);
+    const double stale_s = agent_params.frontseat.stale_timeout_s;
 
     const auto wall_start = std::chrono::steady_clock::now();
     double last_stamp_s = -1.0;
@@ -92,6 +113,9 @@ int main(int argc, char** argv) {
     convoy::agent::Role last_role = convoy::agent::Role::kIdle;
     bool last_halted = false;
     auto last_nav_wall = std::chrono::steady_clock::now();
+    double sim_rate = 1.0;  // sim s per wall s, measured from the navigation stream
+    bool holding = false;   // navigation silent: the frontseat's zero thrust goes out
+    std::uint64_t holds = 0;
     while (!convoy::shutdown_requested()) {
       if (fleet.name_conflict()) {
         std::fprintf(stderr,
@@ -101,13 +125,46 @@ int main(int argc, char** argv) {
         return 2;
       }
       const auto nav = link.wait_nav(0.2);
-      if (exit_idle_s > 0.0 && ticks > 0 &&
-          std::chrono::steady_clock::now() - last_nav_wall >
-              std::chrono::duration<double>(exit_idle_s)) {
+      const auto wall_now = std::chrono::steady_clock::now();
+      const double silent_wall_s = std::chrono::duration<double>(wall_now - last_nav_wall).count();
+      if (exit_idle_s > 0.0 && ticks > 0 && silent_wall_s > exit_idle_s) {
         break;  // the sim server has stopped
       }
-      if (!nav || nav->stamp_s <= last_stamp_s) continue;
-      last_nav_wall = std::chrono::steady_clock::now();
+      if (nav && holding && nav->stamp_s < last_stamp_s - 0.5 * m.control_period_s) {
+        std::fprintf(stderr,
+                     "convoy_agent %s: the sim clock came back at %.1f s, before %.1f s where "
+                     "it stopped (a new sim run): starting afresh\n",
+                     name.c_str(), nav->stamp_s, last_stamp_s);
+        return kStartAfresh;
+      }
+      if (!nav || nav->stamp_s <= last_stamp_s) {
+        // Silent longer than the frontseat's stale timeout (sim s, at the measured rate), and
+        // longer than a busy machine's scheduling hiccup: the frontseat's zero thrust goes
+        // out, stamped as the last input.
+        const double silent_sim_s = silent_wall_s * sim_rate;
+        if (ticks > 0 && silent_sim_s > stale_s && silent_wall_s > kHiccupWallS) {
+          link.send(agent.hold(last_stamp_s + silent_sim_s), last_stamp_s);
+          if (!holding) {
+            std::fprintf(stderr,
+                         "convoy_agent %s: t = %.1f s, navigation silent for %.1f sim s: "
+                         "holding, zero thrust\n",
+                         name.c_str(), last_stamp_s, silent_sim_s);
+            ++holds;
+          }
+          holding = true;
+        }
+        continue;
+      }
+      if (holding) {
+        std::fprintf(stderr, "convoy_agent %s: t = %.1f s, navigation back after %.1f s wall\n",
+                     name.c_str(), nav->stamp_s, silent_wall_s);
+        holding = false;
+      } else if (ticks > 0 && silent_wall_s > 0.0) {
+        // Sim seconds per wall second, smoothed over about ten ticks.
+        const double rate = std::clamp((nav->stamp_s - last_stamp_s) / silent_wall_s, 0.05, 1e3);
+        sim_rate = ticks == 1 ? rate : 0.9 * sim_rate + 0.1 * rate;
+      }
+      last_nav_wall = wall_now;
       last_stamp_s = nav->stamp_s;
       if (network) {
         bus_clock->now_s(0.0);
@@ -138,7 +195,7 @@ int main(int argc, char** argv) {
         "convoy_agent %s: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f ticks=%llu "
         "published=%llu published_bytes=%llu received=%llu rejected=%llu "
         "rejected_nav=%llu unknown_kind=%llu forged=%llu write_failures=%llu points_queued=%llu "
-        "points_missing=%llu%s%s\n",
+        "points_missing=%llu holds=%llu%s%s\n",
         name.c_str(), first_stamp_s < 0.0 ? 0.0 : last_stamp_s - first_stamp_s, wall_s,
         convoy::process_cpu_seconds(), static_cast<unsigned long long>(ticks),
         static_cast<unsigned long long>(c.published),
@@ -149,11 +206,23 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(c.unknown_kind), static_cast<unsigned long long>(c.forged),
         static_cast<unsigned long long>(c.write_failures + link.write_failures()),
         static_cast<unsigned long long>(agent.snapshot().points_queued),
-        static_cast<unsigned long long>(agent.snapshot().points_missing), network ? " " : "",
+        static_cast<unsigned long long>(agent.snapshot().points_missing),
+        static_cast<unsigned long long>(holds), network ? " " : "",
         network ? network->stats().c_str() : "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "convoy_agent: %s\n", e.what());
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int code = run(argc, argv);
+  if (code != kStartAfresh) return code;
+  ::execv("/proc/self/exe", argv);
+  std::fprintf(stderr, "convoy_agent: cannot start afresh (exec /proc/self/exe): %s\n",
+               std::strerror(errno));
+  return 1;
 }

@@ -4,6 +4,7 @@
 #include <google/protobuf/util/delimited_message_util.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iterator>
 #include <limits>
 #include <optional>
@@ -236,8 +237,25 @@ void set_header_policy(pb::LogHeader& header, behaviours::Policy policy) {
   header.set_policy(typed<pb::Policy>(policy));
 }
 
-LogWriter::LogWriter(const std::string& path, const pb::LogHeader& header)
-    : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
+LogWriter::LogWriter(const std::string& path, const pb::LogHeader& header, LogMode mode)
+    : path_(path) {
+  std::error_code ec;
+  if (mode == LogMode::kAppend && std::filesystem::exists(path, ec)) {
+    const FleetLog old = read_log(path);
+    if (old.header.mission() != header.mission() || old.header.vehicles() != header.vehicles()) {
+      throw std::runtime_error("log: " + path + " is the log of " + old.header.mission() + " (" +
+                               std::to_string(old.header.vehicles()) + " vehicles), not of " +
+                               header.mission() + " (" + std::to_string(header.vehicles()) +
+                               "): give another --out");
+    }
+    cut_bytes_ = std::filesystem::file_size(path) - old.whole_bytes;
+    if (cut_bytes_ > 0) std::filesystem::resize_file(path, old.whole_bytes);
+    appended_to_ = old.records;
+    out_.open(path, std::ios::binary | std::ios::app);
+    if (!out_) throw std::runtime_error("log: cannot append to " + path);
+    return;
+  }
+  out_.open(path, std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error("log: cannot create " + path);
   pb::FleetRecord r;
   *r.mutable_header() = header;
@@ -259,6 +277,10 @@ void LogWriter::write_record(const pb::FleetRecord& r) {
 void LogWriter::write(const fleet::FleetMessage& message, double received_sim_s) {
   write_record(to_record(message, received_sim_s));
   if (records_ % 256 == 0) out_.flush();
+}
+
+void LogWriter::flush() {
+  if (out_.is_open()) out_.flush();
 }
 
 void LogWriter::close() {
@@ -298,6 +320,8 @@ FleetLog parse_log(const std::string& bytes, const std::string& path) {
     }
     coded.Skip(static_cast<int>(length));
     offset = start + length;
+    log.whole_bytes = offset;
+    log.records = n;
     if (n == 1) {
       if (!r.has_header()) {
         throw std::runtime_error("log: " + path + ": no header (not a convoy_gs log)");

@@ -65,6 +65,7 @@ struct LogArgs {
   bool until_complete = false;
   double duration_s = -1.0;
   double grace_s = 3.0;
+  bool append = false;
 };
 struct CommandArgs {
   std::string vehicle;  ///< empty: every vehicle
@@ -310,7 +311,16 @@ int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
   h.set_warp(gs.warp());
   if (!a.out.empty())
     std::filesystem::create_directories(std::filesystem::absolute(a.out).parent_path());
-  convoy::gs::LogWriter writer(a.out, h);
+  convoy::gs::LogWriter writer(
+      a.out, h, a.append ? convoy::gs::LogMode::kAppend : convoy::gs::LogMode::kCreate);
+  if (writer.appended_to() > 0) {
+    std::fprintf(stderr, "convoy_gs: appending to %s after its %llu records%s\n", a.out.c_str(),
+                 static_cast<unsigned long long>(writer.appended_to()),
+                 writer.cut_bytes() > 0 ? (", its torn last record (" +
+                                           std::to_string(writer.cut_bytes()) + " bytes) cut off")
+                                              .c_str()
+                                        : "");
+  }
   convoy::gs::StatusBoard board;
   std::optional<double> complete_s;
   while (!convoy::shutdown_requested()) {
@@ -320,6 +330,8 @@ int log_fleet(Station& station, const Settings& s, const LogArgs& a) {
       writer.write(msg, now);
       board.update(msg);
     }
+    // At most one poll's records are lost when the ground station is killed.
+    if (!inbox.empty()) writer.flush();
     if (a.until_complete && !complete_s && board.route_complete()) complete_s = now;
     if (complete_s && now - *complete_s >= a.grace_s) break;
     if (a.duration_s > 0.0 && now - start_s >= a.duration_s) break;
@@ -341,9 +353,10 @@ int report(const ReportArgs& a) {
   const convoy::gs::FleetLog log = convoy::gs::read_log(a.file);
   const convoy::metrics::RunResult r = convoy::gs::report_from_log(log);
   if (a.json) {
-    std::cout
-        << nlohmann::json{{"runs", nlohmann::json::array({convoy::metrics::run_to_json(r)})}}.dump()
-        << "\n";
+    std::cout << nlohmann::json{{"runs", nlohmann::json::array({convoy::metrics::run_to_json(r)})},
+                                {"log", {{"records", log.records}, {"truncated", log.truncated}}}}
+                     .dump()
+              << "\n";
   } else {
     convoy::metrics::print_run_table(r);
     if (log.truncated) std::printf("(the log's last record was cut short and is skipped)\n");
@@ -510,6 +523,8 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
       ->check(CLI::Range(0.0, 60.0));
   auto* lg = app.add_subcommand("log", "record every fleet topic to a protobuf log");
   lg->add_option("--out", la.out, "log file")->required();
+  lg->add_flag("--append", la.append,
+               "go on with the log in --out if there is one (a restarted ground station)");
   lg->add_flag("--until-complete", la.until_complete,
                "stop a few sim seconds after the leader's route is complete");
   lg->add_option("--duration-s", la.duration_s, "stop after this much sim time")

@@ -87,6 +87,44 @@ TEST(Agent, WinsTheWaypointTaskAndLeadsThenHaltStopsIt) {
   EXPECT_EQ(a.snapshot().last_command_id, 2u);
 }
 
+TEST(Agent, WithoutNavigationTheFrontseatZeroesTheThrustersOnceTheInputIsStale) {
+  fleet::MemoryBus bus(fleet::CommsParams{}, 1);
+  fleet::FleetPort& port = bus.connect("abe");
+  fleet::FleetPort& gs = bus.connect("gs");
+  AgentParams p = params("abe");
+  Agent a(p, port);
+  fleet::Task task;
+  task.task_id = 1;
+  task.issuer = "gs";
+  task.points = {{0.0, 50.0}, {50.0, 50.0}};
+  gs.publish(task);
+  NavInput nav;
+  nav.speed_mps = 0.5;
+  frontseat::ThrusterPair cmd;
+  for (int i = 0; i <= 30; ++i) {
+    nav.stamp_s = 0.1 * i;
+    bus.advance_to(nav.stamp_s);
+    cmd = a.tick(nav.stamp_s, nav);
+  }
+  ASSERT_GT(cmd.left_pct + cmd.right_pct, 0.0);
+  const std::uint64_t published = bus.counters().sent;
+  // Navigation stops at t = 3.0 s: the last command holds until the input is stale.
+  cmd = a.hold(3.0 + 0.5 * p.frontseat.stale_timeout_s);
+  EXPECT_GT(cmd.left_pct + cmd.right_pct, 0.0);
+  cmd = a.hold(3.0 + 1.5 * p.frontseat.stale_timeout_s);
+  EXPECT_EQ(cmd.left_pct, 0.0);
+  EXPECT_EQ(cmd.right_pct, 0.0);
+  EXPECT_NE(a.snapshot().frontseat.status, frontseat::FrontseatStatus::kActive);
+  EXPECT_EQ(a.snapshot().role, Role::kLeader);  // the autonomy is untouched
+  EXPECT_EQ(bus.counters().sent, published);    // and says nothing while it holds
+  nav.stamp_s = 6.5;                            // navigation is back: the loops drive again
+  for (int i = 0; i < 10; ++i, nav.stamp_s += 0.1) {
+    bus.advance_to(nav.stamp_s);
+    cmd = a.tick(nav.stamp_s, nav);
+  }
+  EXPECT_GT(cmd.left_pct + cmd.right_pct, 0.0);
+}
+
 // A fleet port that also passes on "vehicle lost" signals, as the DDS port does from
 // liveliness.
 class SignallingPort : public fleet::FleetPort {

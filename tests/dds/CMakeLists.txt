@@ -29,11 +29,15 @@ convoy_warnings(inject_faults)
 
 # Whole-system runs: sim_server, agents and ground stations as separate processes over DDS
 # (loopback, domains of their own, time warp 20), one at a time.
-foreach(scenario nominal faults)
+foreach(scenario nominal faults restarts)
   add_test(NAME dds_convoy_${scenario}
            COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_convoy_dds.py ${scenario}
                    --out ${CMAKE_BINARY_DIR}/test-out/dds_${scenario})
-  set_tests_properties(dds_convoy_${scenario} PROPERTIES LABELS "dds;integration" RUN_SERIAL TRUE
+  set(labels "dds;integration")
+  if(NOT scenario STREQUAL "nominal")
+    set(labels "dds;integration;faults")
+  endif()
+  set_tests_properties(dds_convoy_${scenario} PROPERTIES LABELS "${labels}" RUN_SERIAL TRUE
                        TIMEOUT 600 ENVIRONMENT
                        "CONVOY_BIN=${CMAKE_BINARY_DIR}/bin;CONVOY_TEST_WARP_SCALE=${CONVOY_TEST_WARP_SCALE}")
 endforeach()

@@ -9,7 +9,13 @@ processes on this machine (loopback and shared memory only, domains of their own
            fleet) each refuse with one line, and `convoy_gs peers` shows the domain taken.
   faults   a vehicle that starts late still gets the task and its points and joins; killing
            the ground station does not stop the convoy; killing a follower's target makes
-           that follower re-target the vehicle ahead and close the gap.
+           that follower re-target the vehicle ahead and close the gap; no hull collides
+           (the sim server's truth).
+  restarts the sim server killed and resumed from its checkpoint (the agents hold with zero
+           thrust meanwhile), the ground station killed and restarted appending to its log
+           past a torn last record, a follower killed and restarted under its own name
+           (rejoins at the tail), the leader killed (a follower takes the route), then a fresh
+           sim server (the agents start afresh); nothing else dies, no hull collides.
 
 Degraded networks are the network suite's (tests/network/test_network_cells.py).
 
@@ -20,6 +26,7 @@ processes is removed; the test fails if any of its processes or /dev/shm files o
 import argparse
 import json
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -160,6 +167,7 @@ def faults(out, domain):
         fleet.wait("gs_log_b", timeout=600)
     finally:
         fleet.stop()
+    check_truth(fleet, ("sim_server",))
     statuses = convoy_fleet.dump_records(log_b, "status")
     if victim:  # it died right after its last node report
         t_kill = max(r["stamp_s"] for r in convoy_fleet.dump_records(log_b, "node_report")
@@ -185,18 +193,159 @@ def faults(out, domain):
                      if closed else ""))
 
 
+def chain_at(statuses, t_from, t_to):
+    """The convoy order (vehicle names by rank) and each vehicle's ranks as the statuses from
+    t_from to t_to sim s show them (the newest status of each vehicle)."""
+    newest = {}
+    for st in statuses:
+        if t_from <= st["stamp_s"] <= t_to:
+            newest[st["vehicle"]] = st
+    members = {v: st for v, st in newest.items() if st.get("role") in ("leader", "follower")}
+    chain = [v for v, _ in sorted(members.items(), key=lambda kv: int(kv[1].get("rank", 0)))]
+    return chain, [int(st.get("rank", 0)) for st in members.values()]
+
+
+def check_truth(fleet, servers):
+    """No collision among the hulls as the sim servers saw them (the physics' truth, which a
+    log cannot tell of a hull whose agent died); prints the closest approach."""
+    stats = fleet.stats()
+    seen = [stats[k] for k in servers if k in stats]
+    check(len(seen) == len(servers), "every sim server reported its stats")
+    closest = min((s.get("min_separation_m", float("inf")) for s in seen), default=float("inf"))
+    collisions = sum(int(s.get("collisions", 0)) for s in seen)
+    for k in servers:
+        for line in fleet.log_text(k).splitlines():
+            if "collision of" in line:
+                print(line)
+    check(collisions == 0, "no collision of the hulls (sim servers' truth; closest %.2f m)"
+          % closest)
+
+
+def restarts(out, domain):
+    """Processes that die and come back, one after the other in one run: the sim server
+    (killed, resumed from its checkpoint), the ground station (killed, restarted appending to
+    its log, whose torn last record it cuts), a follower (killed, restarted under its name),
+    the leader (killed for good), and at the end a fresh sim server (a new sim run)."""
+    fleet = convoy_fleet.Fleet(os.path.join(out, "processes"), domain, warp=WARP)
+    state = os.path.join(out, "sim_state.bin")
+    log_path = os.path.join(out, "fleet.log")
+    if os.path.exists(state):
+        os.unlink(state)
+    sim_args = ["--state-file", state]
+    killed = set()
+    try:
+        print(convoy_fleet.run_convoy(fleet, log_path, laps=1, sim_extra=sim_args), flush=True)
+        # 1. The sim server dies; the agents hold; a new one resumes from the checkpoint.
+        wait_sim(fleet, 60.0)
+        fleet.kill("sim_server")
+        killed.add("sim_server")
+        print("killed the sim server", flush=True)
+        time.sleep(3.0)
+        fleet.start_sim(extra=sim_args, key="sim_server_2")
+        t = wait_sim(fleet, 70.0)
+        print("restarted the sim server; sim t = %.1f s" % t, flush=True)
+        # 2. The ground station dies mid-record; a new one goes on with the same log.
+        wait_sim(fleet, 90.0)
+        fleet.kill("gs_log")
+        killed.add("gs_log")
+        size = os.path.getsize(log_path)
+        with open(log_path, "r+b") as f:
+            f.truncate(size - 3)  # the last record torn, as a kill inside write() leaves it
+        code, text = fleet.gs("report", log_path)
+        check(code == 0 and "cut short and is skipped" in text,
+              "report reads the log with a torn last record (exit %d)" % code)
+        fleet.start_gs("gs_log_2", "log", "--out", log_path, "--append", "--until-complete")
+        wait_sim(fleet, 130.0)
+        statuses = convoy_fleet.dump_records(log_path, "status")
+        chain, _ = chain_at(statuses, 110.0, 130.0)
+        print("chain at t = 130 s: %s" % " > ".join(chain), flush=True)
+        check(len(chain) == 5, "the convoy of five formed")
+        # 3. A follower in the middle dies and is started again under its own name.
+        victim = chain[2] if len(chain) == 5 else fleet.vehicles[2]
+        fleet.kill("agent_" + victim)
+        killed.add("agent_" + victim)
+        t_victim = sim_time(fleet)
+        print("killed %s (k = 2); sim t = %.1f s" % (victim, t_victim), flush=True)
+        time.sleep(1.0)
+        fleet.start_agent(victim, key="agent_%s_2" % victim)
+        print("restarted %s" % victim, flush=True)
+        wait_sim(fleet, t_victim + 120.0)
+        statuses = convoy_fleet.dump_records(log_path, "status")
+        chain2, ranks2 = chain_at(statuses, t_victim + 100.0, t_victim + 120.0)
+        print("chain at t = %.0f s: %s" % (t_victim + 120.0, " > ".join(chain2)), flush=True)
+        check(chain2[-1:] == [victim] and len(chain2) == 5 and sorted(ranks2) == list(range(5)),
+              "%s rejoined at the tail under its own name, no rank twice (ranks %s)"
+              % (victim, sorted(ranks2)))
+        # 4. The leader dies for good: the next vehicle takes the route.
+        leader = chain2[0] if chain2 else chain[0]
+        fleet.kill("agent_" + leader)
+        killed.add("agent_" + leader)
+        print("killed the leader %s" % leader, flush=True)
+        fleet.wait("gs_log_2", timeout=600 / WARP * 20)
+        # 5. A fresh sim server (a new sim run): the agents start afresh. The second one is
+        # stopped, not killed, so that it reports what it saw.
+        fleet.kill("sim_server_2", signal.SIGINT)
+        killed.add("sim_server_2")
+        os.unlink(state)
+        fleet.start_sim(duration_s=20, key="sim_server_3")
+        fleet.wait("sim_server_3", timeout=120)
+        alive, gone = fleet.running()
+    finally:
+        fleet.stop()
+    crashed = {k: c for k, c in gone.items()
+               if k not in killed and k not in ("gs_log_2", "sim_server_3")}
+    check(not crashed and gone.get("gs_log_2") == 0 and gone.get("sim_server_3") == 0,
+          "nothing else in the fleet died (exited: %s)" % gone)
+
+    sim2 = fleet.log_text("sim_server_2")
+    check("resumed from" in sim2, "the second sim server resumed from the checkpoint: %s"
+          % next((ln for ln in sim2.splitlines() if "resumed from" in ln), "no")[:120])
+    stats = fleet.stats()
+    survivors = [v for v in fleet.vehicles if v not in (victim, leader)]
+    for v in survivors:
+        text = fleet.log_text("agent_" + v)
+        check("holding, zero thrust" in text and "navigation back" in text,
+              "%s held with zero thrust while the sim server was gone, and went on" % v)
+        check("starting afresh" in text and stats.get("agent_" + v, {}).get("ticks", 0) > 0,
+              "%s started afresh on the new sim run and ticked" % v)
+    gs2 = fleet.log_text("gs_log_2")
+    check("appending to" in gs2 and "cut off" in gs2,
+          "the second ground station appended to the log after cutting its torn record")
+
+    check_truth(fleet, ("sim_server_2",))  # it carried on the first one's count
+    report = convoy_fleet.report_json(log_path)
+    print("the log's view (a killed hull frozen at its last report): %d collision(s)"
+          % report["collisions"])
+    convoy_fleet.print_collisions(report)
+    # The leader died right after its last node report.
+    t_leader = max(r["stamp_s"] for r in convoy_fleet.dump_records(log_path, "node_report")
+                   if r["vehicle"] == leader)
+    print("%s's last report: t = %.1f s" % (leader, t_leader))
+    statuses = convoy_fleet.dump_records(log_path, "status")
+    after = [st for st in statuses if st["stamp_s"] > t_leader + 5.0]
+    heirs = [st for st in after if st.get("role") == "leader" and st["vehicle"] != leader]
+    check(bool(heirs), "a follower took the lead after %s died (%s)"
+          % (leader, heirs[0]["vehicle"] if heirs else "nobody"))
+    if heirs:
+        heir = heirs[0]["vehicle"]
+        check(any(st.get("route_complete") and st["vehicle"] == heir for st in after),
+              "%s completed the route" % heir)
+        behind = [st for st in after if st.get("target") == heir and st["vehicle"] != heir]
+        check(bool(behind), "the vehicle behind %s follows it" % heir)
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("scenario", choices=["nominal", "faults"])
+    ap.add_argument("scenario", choices=["nominal", "faults", "restarts"])
     ap.add_argument("--out", required=True)
     ap.add_argument("--domain", type=int, default=None)
     a = ap.parse_args()
     domain = (a.domain if a.domain is not None
-              else {"nominal": 60, "faults": 64}[a.scenario])
+              else {"nominal": 60, "faults": 64, "restarts": 68}[a.scenario])
     os.makedirs(a.out, exist_ok=True)
     shm_before = convoy_fleet.shm_files()
     start = time.time()
-    {"nominal": nominal, "faults": faults}[a.scenario](a.out, domain)
+    {"nominal": nominal, "faults": faults, "restarts": restarts}[a.scenario](a.out, domain)
     convoy_fleet.check_clean(check, domain, shm_before)
     print("%s: %.0f s wall, %d failure(s)" % (a.scenario, time.time() - start, len(FAILURES)))
     return 1 if FAILURES else 0

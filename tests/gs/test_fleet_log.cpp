@@ -495,6 +495,59 @@ TEST(FleetLogFile, FileCutOneByteIntoTheLastRecordIsTruncated) {
   EXPECT_EQ(log.messages.size(), 1u);
 }
 
+TEST(FleetLogFile, ARestartedWriterAppendsAfterTheTornLastRecordOfTheOneKilled) {
+  const ScratchDir dir;
+  const std::string path = dir.file("run.log");
+  {
+    LogWriter writer(path, header());
+    writer.write(node_report("abe", 1.0), 1.0);
+    writer.write(node_report("bob", 2.0), 2.0);
+  }
+  fs::resize_file(path, fs::file_size(path) - 3);  // killed inside bob's record
+  {
+    LogWriter writer(path, header(), LogMode::kAppend);
+    EXPECT_EQ(writer.appended_to(), 2u);  // the header and abe's report
+    EXPECT_GT(writer.cut_bytes(), 0u);
+    writer.write(busy_status(), 5.0);
+  }
+  const FleetLog log = read_log(path);
+  EXPECT_FALSE(log.truncated);
+  ASSERT_EQ(log.messages.size(), 2u);
+  EXPECT_EQ(std::get<fleet::NodeReport>(log.messages[0].message).vehicle, "abe");
+  EXPECT_EQ(log.messages[1].received_sim_s, 5.0);
+  {
+    LogWriter writer(path, header(), LogMode::kAppend);  // a whole log: nothing is cut
+    EXPECT_EQ(writer.cut_bytes(), 0u);
+    EXPECT_EQ(writer.appended_to(), 3u);
+  }
+  const std::string fresh = dir.file("fresh.log");  // nothing there yet: a new log
+  { LogWriter writer(fresh, header(), LogMode::kAppend); }
+  EXPECT_EQ(read_log(fresh).records, 1u);
+}
+
+TEST(FleetLogFile, AppendingRefusesAFileThatIsNotThisMissionsLogAndLeavesIt) {
+  const ScratchDir dir;
+  const std::string path = dir.file("run.log");
+  { LogWriter(path, header()).write(node_report("abe", 1.0), 1.0); }
+  const auto size = fs::file_size(path);
+  convoy::log::LogHeader other = header();
+  other.set_vehicles(7);
+  try {
+    LogWriter writer(path, other, LogMode::kAppend);
+    ADD_FAILURE() << "appended to another fleet's log";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "log: " + path +
+                  " is the log of missions/stress_circuit.pbtxt (5 vehicles), not of "
+                  "missions/stress_circuit.pbtxt (7): give another --out");
+  }
+  EXPECT_EQ(fs::file_size(path), size);
+  const std::string text = dir.file("notes.txt");
+  { std::ofstream(text) << "not a log"; }
+  EXPECT_THROW(LogWriter(text, header(), LogMode::kAppend), std::runtime_error);
+  EXPECT_EQ(fs::file_size(text), 9u);
+}
+
 TEST(FleetLogFile, MissingFileThrowsNamingThePath) {
   const ScratchDir dir;
   const std::string path = dir.file("no_such.log");

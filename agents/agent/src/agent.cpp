@@ -484,6 +484,11 @@ fleet::Activity Agent::activity(const NavInput& nav) {
   return at_home_ ? fleet::Activity::kHome : fleet::Activity::kReturning;
 }
 
+frontseat::ThrusterPair Agent::hold(double now_s) {
+  snapshot_.frontseat = frontseat_.update(now_s);
+  return snapshot_.frontseat.thrusters;
+}
+
 frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   if (!home_) {
     home_ = Point2{nav.x_m, nav.y_m};

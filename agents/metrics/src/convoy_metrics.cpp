@@ -109,40 +109,18 @@ namespace {
 // Tracks already validated.
 SeparationSummary separation_of(const std::vector<VehicleTrack>& tracks,
                                 double collision_distance_m) {
-  SeparationSummary out;
-  out.min_separation_m = kInf;
-  const std::size_t vehicles = tracks.size();
-  if (vehicles < 2) return out;
-  // Pairs (a, b), a < b, in row-major order.
-  std::vector<bool> pair_in_collision(vehicles * (vehicles - 1) / 2, false);
-  std::vector<std::size_t> open_event(pair_in_collision.size(), 0);  // index in collision_events
+  std::vector<std::string> names;
+  for (const VehicleTrack& t : tracks) names.push_back(t.name);
+  SeparationWatch watch(std::move(names), collision_distance_m);
+  if (tracks.size() < 2) return watch.summary();
+  std::vector<Point2> at(tracks.size());
   for (std::size_t i = 0; i < tracks.front().samples.size(); ++i) {
-    const double t_s = tracks.front().samples[i].t_s;
-    std::size_t pair = 0;
-    for (std::size_t a = 0; a < vehicles; ++a) {
-      for (std::size_t b = a + 1; b < vehicles; ++b, ++pair) {
-        const double d = distance_m(tracks[a].samples[i], tracks[b].samples[i]);
-        if (d < out.min_separation_m) {
-          out.min_separation_m = d;
-          out.min_separation_t_s = t_s;
-          out.closest_a = tracks[a].name;
-          out.closest_b = tracks[b].name;
-        }
-        const bool colliding = d < collision_distance_m;
-        if (colliding && !pair_in_collision[pair]) {
-          ++out.collisions;
-          open_event[pair] = out.collision_events.size();
-          out.collision_events.push_back({t_s, t_s, tracks[a].name, tracks[b].name, d});
-        } else if (colliding) {
-          CollisionEvent& e = out.collision_events[open_event[pair]];
-          e.end_s = t_s;
-          e.min_separation_m = std::min(e.min_separation_m, d);
-        }
-        pair_in_collision[pair] = colliding;
-      }
+    for (std::size_t v = 0; v < tracks.size(); ++v) {
+      at[v] = {tracks[v].samples[i].x_m, tracks[v].samples[i].y_m};
     }
+    watch.add(tracks.front().samples[i].t_s, at);
   }
-  return out;
+  return watch.summary();
 }
 
 }  // namespace

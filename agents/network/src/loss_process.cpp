@@ -1,5 +1,7 @@
 #include "convoy/network/loss_process.h"
 
+#include "convoy/common/hash.h"
+
 namespace convoy::network {
 
 namespace {
@@ -9,15 +11,6 @@ std::uint64_t splitmix64(std::uint64_t x) {
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
-}
-
-std::uint64_t fnv1a(const char* s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (; *s != '\0'; ++s) {
-    h ^= static_cast<unsigned char>(*s);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
 }
 
 }  // namespace
@@ -40,7 +33,7 @@ bool LossProcess::lose() {
 std::uint64_t link_seed(std::uint64_t scenario_seed, std::uint64_t a, std::uint64_t b,
                         const char* sender, const char* receiver, std::uint64_t purpose) {
   std::uint64_t h = splitmix64(scenario_seed);
-  for (const std::uint64_t part : {a, b, fnv1a(sender), fnv1a(receiver), purpose}) {
+  for (const std::uint64_t part : {a, b, fnv1a_64(sender), fnv1a_64(receiver), purpose}) {
     h = splitmix64(h ^ part);
   }
   return h;

@@ -1,6 +1,8 @@
 #include "convoy/hull/hull_fleet.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "convoy/common/angles.h"
 
@@ -34,6 +36,21 @@ void HullFleet::step() {
   environment_.advance(integrator_.dt_s);
   ++steps_;
   // Multiply rather than accumulate so that long runs do not drift.
+  time_s_ = static_cast<double>(steps_) * integrator_.dt_s;
+}
+
+void HullFleet::restore(std::size_t steps, const std::vector<HullState>& states,
+                        const std::vector<ThrusterCommand>& commands) {
+  if (states.size() != states_.size() || commands.size() != states_.size()) {
+    throw std::invalid_argument("hull fleet: a checkpoint of " + std::to_string(states.size()) +
+                                " hulls for a fleet of " + std::to_string(states_.size()));
+  }
+  // The gusts are a seeded process: replaying it is exact and needs no RNG state on disk.
+  environment_ = Environment(environment_.params());
+  for (std::size_t s = 0; s < steps; ++s) environment_.advance(integrator_.dt_s);
+  states_ = states;
+  commands_ = commands;
+  steps_ = steps;
   time_s_ = static_cast<double>(steps_) * integrator_.dt_s;
 }
 

@@ -19,14 +19,30 @@ convoy::log::FleetRecord to_record(const fleet::FleetMessage& message, double re
 /// The fleet message in a record; false for the header (or an empty record).
 bool from_record(const convoy::log::FleetRecord& record, fleet::FleetMessage& out);
 
-/// Appends records to a new file; flushes every `flush_every` records and on close.
+/// How a LogWriter opens its file.
+enum class LogMode {
+  kCreate,  ///< a new log: the file is created or truncated, the header written
+  kAppend,  ///< go on with the log there (a restarted ground station); new if there is none
+};
+
+/// Appends records to a log file; flushes every 256 records, on flush() and on close.
 class LogWriter {
  public:
-  /// Creates (truncates) path and writes the header. Throws std::runtime_error naming the
-  /// path when it cannot be opened.
-  LogWriter(const std::string& path, const convoy::log::LogHeader& header);
+  /// Opens path as `mode` says and writes the header of a new log. Appending, the existing
+  /// log is read first: one that does not parse, or was written for another mission or fleet
+  /// size, is refused (std::runtime_error naming the path) and left as it was; a last record
+  /// cut short by a writer killed mid-write is cut off (cut_bytes()) before the new records.
+  /// Throws std::runtime_error naming the path when it cannot be opened.
+  LogWriter(const std::string& path, const convoy::log::LogHeader& header,
+            LogMode mode = LogMode::kCreate);
+  /// Bytes of a torn last record cut off when appending (0: none).
+  std::size_t cut_bytes() const { return cut_bytes_; }
+  /// Records already in the log when appending (its header included).
+  std::uint64_t appended_to() const { return appended_to_; }
   ~LogWriter();
   void write(const fleet::FleetMessage& message, double received_sim_s);
+  /// Hands what is buffered to the OS: a writer killed after it loses nothing of it.
+  void flush();
   void close();
   std::uint64_t records() const { return records_; }
 
@@ -35,6 +51,8 @@ class LogWriter {
   std::string path_;
   std::ofstream out_;
   std::uint64_t records_ = 0;
+  std::size_t cut_bytes_ = 0;
+  std::uint64_t appended_to_ = 0;
 };
 
 struct LoggedMessage {
@@ -45,7 +63,9 @@ struct LoggedMessage {
 struct FleetLog {
   convoy::log::LogHeader header;
   std::vector<LoggedMessage> messages;
-  bool truncated = false;  ///< the file ended inside a record (a writer killed mid-write)
+  bool truncated = false;       ///< the file ended inside a record (a writer killed mid-write)
+  std::size_t whole_bytes = 0;  ///< where the last whole record ends
+  std::uint64_t records = 0;    ///< whole records read, the header included
   /// Records dropped as a receiver drops such samples (fleet::sanitize, or a non-finite
   /// receive time): a log is a file, and files get corrupted or edited.
   fleet::RejectCounters rejected;

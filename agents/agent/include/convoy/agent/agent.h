@@ -91,6 +91,11 @@ class Agent {
 
   /// One control step at now_s with the latest navigation; returns the thruster command.
   frontseat::ThrusterPair tick(double now_s, const NavInput& nav);
+  /// No navigation since the last tick (the hull's sensors or the sim server are gone) at
+  /// now_s: only the frontseat runs, so its stale-input rule brings the thrusters to zero once
+  /// the last input is older than frontseat.stale_timeout_s. Nothing else changes, nothing is
+  /// published: the autonomy carries on at the next tick.
+  frontseat::ThrusterPair hold(double now_s);
 
   const AgentSnapshot& snapshot() const { return snapshot_; }
   const RejectCounters& rejected() const { return rejected_; }

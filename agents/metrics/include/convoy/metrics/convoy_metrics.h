@@ -40,7 +40,12 @@
 #include <string>
 #include <vector>
 
+#include "convoy/common/separation_watch.h"
+
 namespace convoy::metrics {
+
+using convoy::CollisionEvent;
+using convoy::SeparationSummary;
 
 struct TrackSample {
   double t_s = 0.0;
@@ -62,7 +67,7 @@ struct VehicleTrack {
 struct MetricsParams {
   double ideal_range_m = 7.0;         ///< r_d: desired range to the target along the trail
   double in_range_tolerance_m = 4.0;  ///< in range when |r_e| <= this
-  double collision_distance_m = 1.0;  ///< a pair closer than this is in collision
+  double collision_distance_m = kCollisionDistanceM;  ///< a pair closer is in collision
   double projection_window_m = 20.0;  ///< arc searched each side of the previous projection
   double max_cross_track_m = 11.0;    ///< farther off the trail is never in range
   /// A vehicle at least this fast projects only onto trail within 90 deg of its heading.
@@ -99,24 +104,6 @@ struct SeriesPoint {
   double speed_error_mps = 0.0;  ///< u_e
   double cross_track_m = 0.0;    ///< distance from the leader's trail
   bool in_range = false;
-};
-
-/// One pair's entry into collision (closer than MetricsParams::collision_distance_m), for
-/// finding out who collided, when and how close they came.
-struct CollisionEvent {
-  double start_s = 0.0;           ///< first sample of the pair inside the distance
-  double end_s = 0.0;             ///< last sample inside it
-  std::string a, b;               ///< the two vehicles' names, a before b in convoy order
-  double min_separation_m = 0.0;  ///< closest the pair came during the event
-};
-
-/// How close every pair of hulls came over a run.
-struct SeparationSummary {
-  double min_separation_m = 0.0;     ///< +inf with fewer than two tracks
-  double min_separation_t_s = 0.0;   ///< when (the first sample at that distance)
-  std::string closest_a, closest_b;  ///< who, a before b in track order
-  int collisions = 0;                ///< pair entries into collision; in one at t0 counts
-  std::vector<CollisionEvent> collision_events;  ///< one per counted collision, by start time
 };
 
 /// Separation of every pair of tracks, in or out of the convoy, at each sample. Tracks as for

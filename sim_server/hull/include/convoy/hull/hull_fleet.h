@@ -29,7 +29,16 @@ class HullFleet {
   const HullState& state(std::size_t index) const { return states_.at(index); }
   HullState& mutable_state(std::size_t index) { return states_.at(index); }
   HullKinematics kinematics(std::size_t index) const;
+  const ThrusterCommand& command(std::size_t index) const { return commands_.at(index); }
   double time_s() const { return time_s_; }
+  /// Fixed steps taken since t = 0.
+  std::size_t steps() const { return steps_; }
+
+  /// Puts the fleet where a run of the same hulls and environment stood after `steps` steps
+  /// (a checkpoint): hull states and commands as given, the environment replayed from its
+  /// seed. Throws std::invalid_argument unless there is one state and command per hull.
+  void restore(std::size_t steps, const std::vector<HullState>& states,
+               const std::vector<ThrusterCommand>& commands);
   double dt_s() const { return integrator_.dt_s; }
   const HeronHull& model() const { return model_; }
   const Environment& environment() const { return environment_; }
