@@ -1,5 +1,5 @@
 # Fuzz targets (libFuzzer), one per untrusted input: mission files, network scenarios, fleet
-# logs, and every IDL type from the wire. Seed corpora are in corpus/<target>/; every input
+# logs, QoS profile files, and every IDL type from the wire. Seed corpora are in corpus/<target>/; every input
 # that once crashed a target is kept in regressions/<target>/.
 #
 # With CONVOY_FUZZ (clang, scripts/build --fuzz into build-fuzz/) each target is a libFuzzer
@@ -13,9 +13,10 @@ set(fuzz_mission_loader_libs convoy_mission)
 set(fuzz_scenario_loader_libs convoy_network_scenario convoy_common)
 set(fuzz_fleet_log_libs convoy_gs_core)
 set(fuzz_wire_libs convoy_dds convoy_fleet)
+set(fuzz_qos_loader_libs convoy_dds)
 
 set(fuzz_all)
-foreach(target mission_loader scenario_loader fleet_log wire)
+foreach(target mission_loader scenario_loader fleet_log wire qos_loader)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
   set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
   if(CONVOY_FUZZ)
@@ -25,12 +26,16 @@ foreach(target mission_loader scenario_loader fleet_log wire)
     set(work ${CMAKE_BINARY_DIR}/fuzz-out/${target})
     file(MAKE_DIRECTORY ${work}/corpus ${work}/crashes)
     set(seeds ${corpus})
+    set(max_len 8192)
+    if(target STREQUAL "qos_loader")
+      set(max_len 65536)  # the shipped profile file, 40 kB, is a seed
+    endif()
     if(EXISTS ${regressions})
       list(APPEND seeds ${regressions})
     endif()
     add_test(NAME ${name}
              COMMAND ${name} -max_total_time=${CONVOY_FUZZ_SECONDS} -timeout=10
-                     -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1
+                     -rss_limit_mb=2048 -max_len=${max_len} -print_final_stats=1
                      -artifact_prefix=${work}/crashes/ ${work}/corpus ${seeds})
     set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300)
   else()
