@@ -39,6 +39,11 @@ namespace {
 constexpr int kStartAfresh = -1;
 /// Wall time without navigation that is a stall of this machine, not a lost sensor.
 constexpr double kHiccupWallS = 0.5;
+/// Secured: wall time after which a participant that has heard no sim server, or no other
+/// vehicle while the clock runs, starts afresh. Fast DDS 2.9.1 never restarts a DDS-Security
+/// handshake that went wrong while both participants live; new participants (new GUIDs)
+/// handshake anew.
+constexpr double kHandshakeWatchdogWallS = 20.0;
 
 int run(int argc, char** argv) {
   CLI::App app{"One convoy vehicle as a DDS participant"};
@@ -113,6 +118,7 @@ int run(int argc, char** argv) {
     convoy::agent::Role last_role = convoy::agent::Role::kIdle;
     bool last_halted = false;
     auto last_nav_wall = std::chrono::steady_clock::now();
+    auto first_nav_wall = last_nav_wall;
     double sim_rate = 1.0;  // sim s per wall s, measured from the navigation stream
     bool holding = false;   // navigation silent: the frontseat's zero thrust goes out
     std::uint64_t holds = 0;
@@ -129,6 +135,21 @@ int run(int argc, char** argv) {
       const double silent_wall_s = std::chrono::duration<double>(wall_now - last_nav_wall).count();
       if (exit_idle_s > 0.0 && ticks > 0 && silent_wall_s > exit_idle_s) {
         break;  // the sim server has stopped
+      }
+      if (!dds.secure_keystore.empty() && agent.snapshot().role == convoy::agent::Role::kIdle &&
+          port.counters().received == 0) {
+        // Idle and deaf: nothing of the autonomy is lost by starting afresh.
+        const auto since = ticks == 0 ? wall_start : first_nav_wall;
+        if (std::chrono::duration<double>(wall_now - since).count() > kHandshakeWatchdogWallS) {
+          std::fprintf(stderr,
+                       "convoy_agent %s: secured, and after %.0f s (wall) it has heard %s: a "
+                       "DDS-Security handshake that failed is never retried by Fast DDS 2.9, "
+                       "starting afresh\n",
+                       name.c_str(), kHandshakeWatchdogWallS,
+                       ticks == 0 ? "no navigation from the sim server"
+                                  : "no other vehicle while the clock runs");
+          return kStartAfresh;
+        }
       }
       if (nav && holding && nav->stamp_s < last_stamp_s - 0.5 * m.control_period_s) {
         std::fprintf(stderr,
@@ -170,7 +191,10 @@ int run(int argc, char** argv) {
         bus_clock->now_s(0.0);
         network->set_clock(nav->stamp_s, bus_clock->warp());
       }
-      if (first_stamp_s < 0.0) first_stamp_s = nav->stamp_s;
+      if (first_stamp_s < 0.0) {
+        first_stamp_s = nav->stamp_s;
+        first_nav_wall = wall_now;
+      }
       const convoy::frontseat::ThrusterPair cmd = agent.tick(nav->stamp_s, *nav);
       link.send(cmd, nav->stamp_s);
       ++ticks;

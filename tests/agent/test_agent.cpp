@@ -28,6 +28,15 @@ AgentParams params(const std::string& name) {
   return p;
 }
 
+// The ground station's two-waypoint route.
+fleet::Task route_task() {
+  fleet::Task task;
+  task.task_id = 1;
+  task.issuer = "gs";
+  task.points = {{0.0, 50.0}, {50.0, 50.0}};
+  return task;
+}
+
 TEST(Agent, MalformedSamplesNeverReachTheHelm) {
   fleet::MemoryBus bus(fleet::CommsParams{}, 1);
   fleet::FleetPort& port = bus.connect("abe");
@@ -49,11 +58,7 @@ TEST(Agent, WinsTheWaypointTaskAndLeadsThenHaltStopsIt) {
   fleet::FleetPort& port = bus.connect("abe");
   fleet::FleetPort& gs = bus.connect("gs");
   Agent a(params("abe"), port);
-  fleet::Task task;
-  task.task_id = 1;
-  task.issuer = "gs";
-  task.points = {{0.0, 50.0}, {50.0, 50.0}};
-  gs.publish(task);
+  gs.publish(route_task());
   NavInput nav;
   nav.heading_deg = 0.0;
   nav.speed_mps = 0.5;
@@ -93,11 +98,7 @@ TEST(Agent, WithoutNavigationTheFrontseatZeroesTheThrustersOnceTheInputIsStale) 
   fleet::FleetPort& gs = bus.connect("gs");
   AgentParams p = params("abe");
   Agent a(p, port);
-  fleet::Task task;
-  task.task_id = 1;
-  task.issuer = "gs";
-  task.points = {{0.0, 50.0}, {50.0, 50.0}};
-  gs.publish(task);
+  gs.publish(route_task());
   NavInput nav;
   nav.speed_mps = 0.5;
   frontseat::ThrusterPair cmd;

@@ -165,8 +165,12 @@ def faults(out, domain):
             fleet.kill("agent_" + victim)
             print("killed %s (k = 2)" % victim, flush=True)
         fleet.wait("gs_log_b", timeout=600)
+        _, gone = fleet.running()
     finally:
         fleet.stop()
+    crashed = {k: c for k, c in gone.items()
+               if k not in ("gs_log", "agent_%s" % victim) and not (k == "gs_log_b" and c == 0)}
+    check(not crashed, "nothing else in the fleet died (exited: %s)" % gone)
     check_truth(fleet, ("sim_server",))
     statuses = convoy_fleet.dump_records(log_b, "status")
     if victim:  # it died right after its last node report

@@ -13,6 +13,9 @@ on domains of its own, one lap at warp 20, attacked while it runs.
              certificate reads the fleet.
   forgery    a vehicle's certificate publishing points, reports, errors, bids and a waypoint
              task in another vehicle's name: every receiver drops and counts them as forged.
+  replay     the fleet's datagrams recorded on the wire (loopback) from its start (discovery,
+             handshakes, the task, the auction, data; up to 20 000) and sent twice again from
+             outside mid-run stop no process and change nothing the floors see.
   floors     the secured convoy forms, has no collision, its PTIC(all) is within
              PTIC_TOLERANCE of convoy_bench, and no ground command reached the log.
 
@@ -23,8 +26,11 @@ files outlive it.
 import argparse
 import os
 import shutil
+import socket
+import struct
 import subprocess
 import sys
+import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -134,6 +140,67 @@ def attacks(fleet, ks, domain):
     check(plain_inject[0] == 0, "an outsider injected malformed samples: " + plain_inject[1].strip())
 
 
+class Recorder(threading.Thread):
+    """Records the UDP datagrams sent on the loopback interface to the RTPS ports of `domains`
+    (7400 + 250 x domain and the 250 ports above), as an eavesdropper on the radio would: at
+    most `limit` of them, for at most `seconds`."""
+
+    def __init__(self, domains, limit=20000, seconds=60.0):
+        super().__init__(daemon=True)
+        self.ports = [(7400 + 250 * d, 7400 + 250 * d + 250) for d in domains]
+        self.limit = limit
+        self.deadline = time.time() + seconds
+        self.packets = []  # (destination address, port, payload)
+        self.stopping = threading.Event()
+        self.sock = socket.socket(socket.AF_PACKET, socket.SOCK_RAW, socket.ntohs(0x0003))
+        self.sock.bind(("lo", 0))
+        self.sock.settimeout(0.2)
+
+    def run(self):
+        while (not self.stopping.is_set() and len(self.packets) < self.limit
+               and time.time() < self.deadline):
+            try:
+                frame, addr = self.sock.recvfrom(65535)
+            except socket.timeout:
+                continue
+            # Loopback shows every frame twice, going out and coming in: keep one.
+            if addr[2] == socket.PACKET_OUTGOING or len(frame) < 42 or frame[12:14] != b"\x08\x00":
+                continue
+            ihl = (frame[14] & 0x0F) * 4
+            if frame[23] != 17:  # UDP only
+                continue
+            dst = socket.inet_ntoa(frame[30:34])
+            udp = 14 + ihl
+            port = struct.unpack("!H", frame[udp + 2:udp + 4])[0]
+            if any(lo <= port < hi for lo, hi in self.ports):
+                self.packets.append((dst, port, frame[udp + 8:]))
+
+    def stop(self):
+        self.stopping.set()
+        self.join(timeout=5)
+        self.sock.close()
+
+
+def replay(packets, times=2):
+    """Sends the recorded datagrams again, from a socket of no participant; returns how many
+    went out."""
+    sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    sock.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_IF, socket.inet_aton("127.0.0.1"))
+    sock.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_LOOP, 1)
+    sent = 0
+    for _ in range(times):
+        for dst, port, payload in packets:
+            try:
+                sock.sendto(payload, (dst, port))
+                sent += 1
+            except OSError:
+                pass
+            if sent % 200 == 0:
+                time.sleep(0.01)  # a burst the receive buffers take
+    sock.close()
+    return sent
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", required=True)
@@ -146,15 +213,43 @@ def main():
     ks = make_keystores(a.out)
     start_up(ks, a.domain)
 
+    # The default profile runs every process over UDP on loopback: an eavesdropper on lo
+    # records all of it. (With convoy_participant_udp_secure, datagrams of at most 8 kB, two of
+    # the five vehicles never authenticated each other in two runs of two: SECURITY.md.)
     fleet = convoy_fleet.Fleet(os.path.join(a.out, "processes"), a.domain, warp=WARP, secure=ks)
     log_path = os.path.join(a.out, "fleet.log")
     try:
+        recorder = Recorder((a.domain, a.domain + 1))
+    except PermissionError:  # a raw socket on lo needs root (CI and scripts/test run as root)
+        print("SKIP replay: recording the loopback traffic needs root", flush=True)
+        recorder = None
+    if recorder:
+        recorder.start()
+    replayed = 0
+    try:
         print(convoy_fleet.run_convoy(fleet, log_path, laps=1), flush=True)
         wait_sim(fleet, 60.0)
+        if recorder:
+            recorder.stop()  # discovery, the handshakes and a minute of what follows
         attacks(fleet, ks, a.domain)
+        if recorder:
+            replayed = replay(recorder.packets)
+            print("replayed %d recorded datagrams" % replayed, flush=True)
+        wait_sim(fleet, 150.0)
+        alive_after_replay, gone = fleet.running()
         fleet.wait("gs_log", timeout=600 / WARP * 20)
     finally:
+        if recorder and recorder.is_alive():
+            recorder.stop()
         fleet.stop()
+    ports = {p for _, p, _ in recorder.packets} if recorder else {7410}
+    check(not recorder or len(recorder.packets) >= 1000 and any((p - 7400) % 250 >= 10 for p in ports),
+          "an eavesdropper recorded %d datagrams (%d bytes) to %d ports: discovery, handshakes, "
+          "data" % (len(recorder.packets), sum(len(d) for _, _, d in recorder.packets),
+                    len(ports)))
+    stopped = {k: c for k, c in gone.items() if k != "gs_log" or c != 0}  # the lap may be over
+    check(not stopped, "the replay of %d datagrams stopped no process (exited: %s)"
+          % (replayed, stopped))
 
     check_floors(log_path, "secured run")
     commands = convoy_fleet.dump_records(log_path, "ground_command")
