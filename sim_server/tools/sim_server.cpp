@@ -229,8 +229,10 @@ int main(int argc, char** argv) {
           carried_collisions + static_cast<std::uint64_t>(separation.summary().collisions);
       checkpoint->write(c);
     };
-    publish(control_step);
+    // The checkpoint first: a server killed between the two then resumes at a time no agent
+    // saw yet, never at one before the newest navigation it published.
     save();
+    publish(control_step);
     double next_report_s = 60.0 * (std::floor(start_s / 60.0) + 1.0);
     while (!convoy::shutdown_requested() && hulls.time_s() < duration_s) {
       const double next_s = hulls.time_s() + static_cast<double>(steps_per_control) * dt;
@@ -249,8 +251,9 @@ int main(int argc, char** argv) {
       }
       for (long s = 0; s < steps_per_control; ++s) hulls.step();
       if (control_step % 10 == 0 && second_server()) return 2;
-      publish(++control_step);
+      ++control_step;
       save();
+      publish(control_step);
       if (status_reader != nullptr && complete_s < 0.0 && control_step % 10 == 0) {
         for (const auto& st : convoy::dds::take_all<convoy_idl::ConvoyStatus>(status_reader)) {
           if (st.route_complete()) complete_s = hulls.time_s();

@@ -202,6 +202,14 @@ TEST(AuctionEngine, WithoutReopeningALateVehicleStaysOut) {
   EXPECT_EQ(vehicles[0].engine->chain().size(), 2u);
 }
 
+// The task a step posts, if any.
+std::optional<fleet::Task> posted(const AuctionEngine::Step& step) {
+  for (const auto& m : step.to_send) {
+    if (const auto* t = std::get_if<fleet::Task>(&m)) return *t;
+  }
+  return std::nullopt;
+}
+
 TEST(AuctionEngine, TwoClaimsOfOnePlaceKeepTheFirstNameAndTheOtherWithdraws) {
   // b and c both think they won the place behind a (each missed the other's bid).
   AuctionEngine c("c", AuctionParams{});
@@ -248,19 +256,26 @@ TEST(AuctionEngine, TwoClaimsOfOnePlaceKeepTheFirstNameAndTheOtherWithdraws) {
 }
 
 TEST(AuctionEngine, TheKeeperIgnoresTheVoidedClaim) {
+  // b wins the place behind a and posts its task; c claims the same place.
   AuctionEngine b("b", AuctionParams{});
-  fleet::Task mine;
-  mine.task_id = 3;
-  mine.kind = fleet::TaskKind::kConvoy;
-  mine.issuer = "b";
-  mine.chain = {"a", "b"};
-  b.on_task(mine);
-  fleet::Task from_c = mine;
+  fleet::Task leader;
+  leader.task_id = 2;
+  leader.kind = fleet::TaskKind::kConvoy;
+  leader.issuer = "a";
+  leader.chain = {"a"};
+  leader.target = "a";
+  b.on_task(leader);
+  b.tick(0.0, Pose{});
+  const auto won = b.tick(2.1, Pose{});
+  ASSERT_TRUE(won.won.has_value());
+  ASSERT_TRUE(posted(won).has_value());
+  fleet::Task from_c = *posted(won);
   from_c.issuer = "c";
+  from_c.target = "c";
   from_c.chain = {"a", "c"};
   b.on_task(from_c);
   EXPECT_EQ(b.chain(), (std::vector<std::string>{"a", "b"}));
-  EXPECT_FALSE(b.tick(0.1, Pose{}).withdrawn);
+  EXPECT_FALSE(b.tick(2.2, Pose{}).withdrawn);
 }
 
 // The "follow me" task `issuer` posts at the tail of `chain`.
@@ -289,13 +304,6 @@ double lead_alone(AuctionEngine& e) {
   return 2.1;
 }
 
-std::optional<fleet::Task> posted(const AuctionEngine::Step& step) {
-  for (const auto& m : step.to_send) {
-    if (const auto* t = std::get_if<fleet::Task>(&m)) return *t;
-  }
-  return std::nullopt;
-}
-
 TEST(AuctionEngine, AVehicleThatCouldJoinMakesTheTailReopenSoon) {
   AuctionParams p;  // reopen every 30 s, 3 s when a candidate was heard
   AuctionEngine t("t", p);
@@ -309,6 +317,38 @@ TEST(AuctionEngine, AVehicleThatCouldJoinMakesTheTailReopenSoon) {
   t.note_candidate("t");        // itself, or one in the chain, is no candidate
   t.tick(won_s + 8.2, Pose{});  // that task closes
   EXPECT_FALSE(posted(t.tick(won_s + 12.0, Pose{})).has_value());
+}
+
+// A vehicle whose process restarted hears the old tasks again (they are transient-local),
+// some naming it in its old place. Free, it holds no place in any of them; winning the tail
+// it follows the tail, with the rank of the place it won.
+TEST(AuctionEngine, ARestartedVehicleIgnoresItsOldPlaceAndTakesTheOneItWins) {
+  AuctionEngine c("c", AuctionParams{});
+  const auto convoy_task = [](std::uint32_t id, std::vector<std::string> chain, double posted_s) {
+    fleet::Task t;
+    t.task_id = id;
+    t.kind = fleet::TaskKind::kConvoy;
+    t.issuer = chain.back();
+    t.target = chain.back();
+    t.posted_s = posted_s;
+    t.chain = std::move(chain);
+    return t;
+  };
+  c.on_task(convoy_task(2, {"a"}, 2.0));
+  c.on_task(convoy_task(3, {"a", "c"}, 4.0));       // its old incarnation's place
+  c.on_task(convoy_task(4, {"a", "c", "b"}, 6.0));  // b behind it then
+  EXPECT_EQ(c.rank_of("c"), -1);
+  EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "b"}));
+  c.tick(100.0, Pose{});                           // all of those closed long ago
+  c.on_task(convoy_task(9, {"a", "b"}, 100.0));    // b, the tail now, re-opens
+  c.tick(100.1, Pose{});
+  const auto step = c.tick(102.2, Pose{});
+  ASSERT_TRUE(step.won.has_value());
+  EXPECT_EQ(step.won->target, "b");
+  EXPECT_EQ(step.won->rank, 2);
+  EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(c.rank_of("c"), 2);
+  EXPECT_EQ(c.target_of("c"), "b");
 }
 
 TEST(AuctionEngine, AConvoyBehindAnotherJoinsItsTailAsABlock) {
@@ -339,7 +379,10 @@ TEST(AuctionEngine, AConvoyBehindAnotherJoinsItsTailAsABlock) {
   ASSERT_TRUE(posted(step).has_value());
   EXPECT_EQ(posted(step)->chain, merged);  // y learns its new place from it
   EXPECT_GT(posted(step)->task_id, 3u);
-  AuctionEngine y("y", AuctionParams{});
+  AuctionEngine y("y", AuctionParams{});  // y won its place behind x
+  y.on_task(follow_me(2, "x", {"x"}, 0.0));
+  y.tick(0.0, Pose{});
+  ASSERT_TRUE(y.tick(2.1, Pose{}).won.has_value());
   y.on_task(from_y);
   y.on_task(*posted(step));
   EXPECT_EQ(y.chain(), merged);

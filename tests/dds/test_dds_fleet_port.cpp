@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -25,6 +26,7 @@ constexpr int kDomainBids = 152;
 constexpr int kDomainLost = 153;
 constexpr int kDomainUnknownKind = 154;
 constexpr int kDomainBadPayload = 160;
+constexpr int kDomainRestarted = 161;
 
 QosLibrary test_qos() {
   return QosLibrary::load(DdsOptions{}, all_roles());
@@ -162,6 +164,34 @@ TEST(DdsFleetPort, AVehicleThatLeavesIsReportedLost) {
   }
   ASSERT_EQ(lost.size(), 1u);
   EXPECT_EQ(lost[0], "abe");
+}
+
+// A vehicle killed and started again under its name is a new participant whose reports
+// come from a new writer, before the old one's liveliness lapses: the old one is reported lost
+// at once, and only once.
+TEST(DdsFleetPort, AVehicleRestartedUnderItsNameIsReportedLostOnce) {
+  const QosLibrary qos = test_qos();
+  Participant pb(qos, kDomainRestarted, "test_ben");
+  DdsFleetPort b(pb, "ben");
+  Participant old_pa(qos, kDomainRestarted, "test_abe");
+  DdsFleetPort old_a(old_pa, "abe");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  old_a.publish(fleet::NodeReport{"abe", 1.0, 2.0, 45.0, 1.1, 13.5, fleet::Role::kFollower});
+  ASSERT_EQ(collect(b, 1, 3.0).size(), 1u);
+  EXPECT_TRUE(b.take_lost_peers().empty());
+  old_a.publish(fleet::NodeReport{"abe", 1.5, 2.0, 45.0, 1.1, 14.0, fleet::Role::kFollower});
+  ASSERT_EQ(collect(b, 1, 3.0).size(), 1u);
+  EXPECT_TRUE(b.take_lost_peers().empty());  // the same writer again: nothing new
+
+  Participant new_pa(qos, kDomainRestarted, "test_abe_2");
+  DdsFleetPort new_a(new_pa, "abe");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  for (double t : {20.0, 20.5}) {
+    new_a.publish(fleet::NodeReport{"abe", 1.0, 2.0, 45.0, 0.0, t, fleet::Role::kIdle});
+    ASSERT_EQ(collect(b, 1, 3.0).size(), 1u);
+  }
+  EXPECT_EQ(b.take_lost_peers(), (std::vector<std::string>{"abe"}));
+  EXPECT_TRUE(b.take_lost_peers().empty());
 }
 
 // A command kind this build does not know (a newer ground station, or garbage) is dropped and

@@ -32,6 +32,9 @@ void AuctionEngine::learn_chain(const std::vector<std::string>& chain_in, std::u
   }
   std::vector<std::string> chain;
   for (const std::string& n : chain_in) {
+    // A free vehicle holds no place: a chain naming it is from before it was freed (or
+    // before its process restarted and heard the old tasks again).
+    if (n == self_ && !assigned_) continue;
     if (std::find(removed_.begin(), removed_.end(), n) != removed_.end()) continue;
     const auto back = restored_after_task_.find(n);
     if (back != restored_after_task_.end() && task_id <= back->second) continue;  // its old place
@@ -259,7 +262,8 @@ AuctionEngine::Step AuctionEngine::tick(double now_s, const Pose& pose) {
       merge_leader_.clear();
       chain_.clear();  // the longer merged chain replaces ours
     }
-    learn_chain(won.chain, std::max(a.task.task_id, max_task_id_) + 1);
+    // The place won is this vehicle's chain, whatever older chains it heard said.
+    chain_ = won.chain;
 
     fleet::Task next;
     next.task_id = std::max(id, max_task_id_) + 1;

@@ -45,6 +45,22 @@ class DdsFleetPort::NodeReportListener : public fdds::DataReaderListener {
     lost.push_back(it->second);
     writers.erase(it);
   }
+  // `writer` speaks for `vehicle`. Another writer speaking for it before means its process
+  // restarted under the same name (a new participant): the old one, and its place in the
+  // convoy, are gone, though its liveliness may not have lapsed yet. The old writer is
+  // forgotten, so its lapse later is not taken for the new one's.
+  void heard(const fdds::InstanceHandle_t& writer, const std::string& vehicle) {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (auto it = writers.begin(); it != writers.end();) {
+      if (it->second == vehicle && it->first != writer) {
+        lost.push_back(vehicle);
+        it = writers.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    writers[writer] = vehicle;
+  }
   std::mutex mutex;
   std::map<fdds::InstanceHandle_t, std::string> writers;
   std::vector<std::string> lost;
@@ -212,10 +228,7 @@ std::vector<fleet::FleetMessage> DdsFleetPort::take_inbox() {
       }
       // A writer speaks for a vehicle (its liveliness is that vehicle's) only once authentic.
       if (!authentic(*m, info)) continue;
-      {
-        std::lock_guard<std::mutex> lock(report_listener_->mutex);
-        report_listener_->writers[info.publication_handle] = report.vehicle();
-      }
+      report_listener_->heard(info.publication_handle, report.vehicle());
       inbox.emplace_back(std::move(*m));
     } else if (info.instance_state != fdds::ALIVE_INSTANCE_STATE) {
       convoy_idl::NodeReport key;

@@ -3,8 +3,9 @@
 // participant, every entity from its QoS profile. publish() converts and writes; take_inbox()
 // takes everything the readers hold (own samples skipped). Trajectory points whose write fails
 // (a full KEEP_ALL history) are kept and retried on the next publish/take, so none is lost.
-// Vehicles whose node-report writer loses liveliness, or whose participant goes away, are
-// reported by take_lost_peers().
+// Vehicles whose node-report writer loses liveliness, or whose participant goes away, or
+// whose reports come from a new writer (the process restarted under its name), are reported
+// by take_lost_peers().
 
 #include <cstdint>
 #include <deque>
