@@ -339,8 +339,8 @@ TEST(AuctionEngine, ARestartedVehicleIgnoresItsOldPlaceAndTakesTheOneItWins) {
   c.on_task(convoy_task(4, {"a", "c", "b"}, 6.0));  // b behind it then
   EXPECT_EQ(c.rank_of("c"), -1);
   EXPECT_EQ(c.chain(), (std::vector<std::string>{"a", "b"}));
-  c.tick(100.0, Pose{});                           // all of those closed long ago
-  c.on_task(convoy_task(9, {"a", "b"}, 100.0));    // b, the tail now, re-opens
+  c.tick(100.0, Pose{});                         // all of those closed long ago
+  c.on_task(convoy_task(9, {"a", "b"}, 100.0));  // b, the tail now, re-opens
   c.tick(100.1, Pose{});
   const auto step = c.tick(102.2, Pose{});
   ASSERT_TRUE(step.won.has_value());
