@@ -81,7 +81,7 @@ convoy_warnings(helm_tick_bench)
 add_library(convoy_dds dds/src/dds_options.cpp dds/src/qos_library.cpp dds/src/participant.cpp
   dds/src/discovery_tracker.cpp dds/src/wire.cpp dds/src/dds_fleet_port.cpp dds/src/vehicle_bus.cpp
   dds/src/network_emulation.cpp dds/src/statistics_trim.cpp
-  dds/src/static_discovery.cpp dds/src/security.cpp dds/src/writer_identity.cpp dds/src/name_guard.cpp)
+  dds/src/static_discovery.cpp dds/src/discovery_range.cpp dds/src/security.cpp dds/src/writer_identity.cpp dds/src/name_guard.cpp)
 target_include_directories(convoy_dds PUBLIC dds/include)
 target_link_libraries(convoy_dds PUBLIC convoy_idl convoy_fleet convoy_frontseat convoy_network
                                         convoy_network_scenario convoy_common fastrtps fastcdr

@@ -219,6 +219,9 @@ int main(int argc, char** argv) {
     if (second_server()) return 2;
     const auto wall_start = std::chrono::steady_clock::now();
     const double start_s = hulls.time_s();
+    const double control_period_wall_s = m.control_period_s / warp;
+    double max_behind_s = 0.0;
+    std::uint64_t late_steps = 0;
     const auto save = [&] {
       if (!checkpoint) return;
       convoy::hull::HullCheckpoint c =
@@ -236,9 +239,9 @@ int main(int argc, char** argv) {
     double next_report_s = 60.0 * (std::floor(start_s / 60.0) + 1.0);
     while (!convoy::shutdown_requested() && hulls.time_s() < duration_s) {
       const double next_s = hulls.time_s() + static_cast<double>(steps_per_control) * dt;
-      std::this_thread::sleep_until(wall_start +
-                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                        std::chrono::duration<double>((next_s - start_s) / warp)));
+      const auto due = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>((next_s - start_s) / warp));
+      std::this_thread::sleep_until(due);
       const double now_s = hulls.time_s();
       for (const convoy::dds::HullCommand& c : link.take_commands()) {
         if (c.stamp_s < last_stamp_s[c.index]) continue;  // out of order
@@ -254,6 +257,12 @@ int main(int argc, char** argv) {
       ++control_step;
       save();
       publish(control_step);
+      // Behind the clock: the step went out later than it was due by more than a control
+      // period (the server cannot keep up at this warp and fleet size).
+      const double behind_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - due).count();
+      max_behind_s = std::max(max_behind_s, behind_s);
+      if (behind_s > control_period_wall_s) ++late_steps;
       if (status_reader != nullptr && complete_s < 0.0 && control_step % 10 == 0) {
         for (const auto& st : convoy::dds::take_all<convoy_idl::ConvoyStatus>(status_reader)) {
           if (st.route_complete()) complete_s = hulls.time_s();
@@ -279,7 +288,8 @@ int main(int argc, char** argv) {
     std::fprintf(
         stderr,
         "sim_server: stats sim_s=%.1f wall_s=%.2f cpu_s=%.3f rejected_commands=%llu "
-        "write_failures=%llu resumed_from_s=%.1f min_separation_m=%.2f collisions=%llu%s%s\n",
+        "write_failures=%llu resumed_from_s=%.1f min_separation_m=%.2f collisions=%llu "
+        "late_steps=%llu max_behind_s=%.3f%s%s\n",
         hulls.time_s(), wall_s, convoy::process_cpu_seconds(),
         static_cast<unsigned long long>(link.rejected()),
         static_cast<unsigned long long>(link.write_failures() + bus_clock.write_failures() +
@@ -288,7 +298,8 @@ int main(int argc, char** argv) {
         resumed_from_s, std::min(carried_min_separation_m, separation.summary().min_separation_m),
         static_cast<unsigned long long>(carried_collisions) +
             static_cast<unsigned long long>(separation.summary().collisions),
-        network ? " " : "", network ? network->stats().c_str() : "");
+        static_cast<unsigned long long>(late_steps), max_behind_s, network ? " " : "",
+        network ? network->stats().c_str() : "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim_server: %s\n", e.what());
     return 1;

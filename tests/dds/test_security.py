@@ -27,15 +27,14 @@ import argparse
 import os
 import shutil
 import socket
-import struct
 import subprocess
 import sys
-import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "scripts"))
 import convoy_fleet  # noqa: E402
+import rtps_wire  # noqa: E402
 from test_convoy_dds import WARP, FAILURES, check, check_floors, wait_sim  # noqa: E402
 
 MAKE_KEYSTORE = os.path.join(convoy_fleet.ROOT, "scripts", "make-keystore")
@@ -140,47 +139,6 @@ def attacks(fleet, ks, domain):
     check(plain_inject[0] == 0, "an outsider injected malformed samples: " + plain_inject[1].strip())
 
 
-class Recorder(threading.Thread):
-    """Records the UDP datagrams sent on the loopback interface to the RTPS ports of `domains`
-    (7400 + 250 x domain and the 250 ports above), as an eavesdropper on the radio would: at
-    most `limit` of them, for at most `seconds`."""
-
-    def __init__(self, domains, limit=20000, seconds=60.0):
-        super().__init__(daemon=True)
-        self.ports = [(7400 + 250 * d, 7400 + 250 * d + 250) for d in domains]
-        self.limit = limit
-        self.deadline = time.time() + seconds
-        self.packets = []  # (destination address, port, payload)
-        self.stopping = threading.Event()
-        self.sock = socket.socket(socket.AF_PACKET, socket.SOCK_RAW, socket.ntohs(0x0003))
-        self.sock.bind(("lo", 0))
-        self.sock.settimeout(0.2)
-
-    def run(self):
-        while (not self.stopping.is_set() and len(self.packets) < self.limit
-               and time.time() < self.deadline):
-            try:
-                frame, addr = self.sock.recvfrom(65535)
-            except socket.timeout:
-                continue
-            # Loopback shows every frame twice, going out and coming in: keep one.
-            if addr[2] == socket.PACKET_OUTGOING or len(frame) < 42 or frame[12:14] != b"\x08\x00":
-                continue
-            ihl = (frame[14] & 0x0F) * 4
-            if frame[23] != 17:  # UDP only
-                continue
-            dst = socket.inet_ntoa(frame[30:34])
-            udp = 14 + ihl
-            port = struct.unpack("!H", frame[udp + 2:udp + 4])[0]
-            if any(lo <= port < hi for lo, hi in self.ports):
-                self.packets.append((dst, port, frame[udp + 8:]))
-
-    def stop(self):
-        self.stopping.set()
-        self.join(timeout=5)
-        self.sock.close()
-
-
 def replay(packets, times=2):
     """Sends the recorded datagrams again, from a socket of no participant; returns how many
     went out."""
@@ -189,7 +147,7 @@ def replay(packets, times=2):
     sock.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_LOOP, 1)
     sent = 0
     for _ in range(times):
-        for dst, port, payload in packets:
+        for _, dst, port, payload in packets:
             try:
                 sock.sendto(payload, (dst, port))
                 sent += 1
@@ -219,7 +177,7 @@ def main():
     fleet = convoy_fleet.Fleet(os.path.join(a.out, "processes"), a.domain, warp=WARP, secure=ks)
     log_path = os.path.join(a.out, "fleet.log")
     try:
-        recorder = Recorder((a.domain, a.domain + 1))
+        recorder = rtps_wire.Recorder((a.domain, a.domain + 1))
     except PermissionError:  # a raw socket on lo needs root (CI and scripts/test run as root)
         print("SKIP replay: recording the loopback traffic needs root", flush=True)
         recorder = None
@@ -242,10 +200,10 @@ def main():
         if recorder and recorder.is_alive():
             recorder.stop()
         fleet.stop()
-    ports = {p for _, p, _ in recorder.packets} if recorder else {7410}
+    ports = {p for _, _, p, _ in recorder.packets} if recorder else {7410}
     check(not recorder or len(recorder.packets) >= 1000 and any((p - 7400) % 250 >= 10 for p in ports),
           "an eavesdropper recorded %d datagrams (%d bytes) to %d ports: discovery, handshakes, "
-          "data" % (len(recorder.packets), sum(len(d) for _, _, d in recorder.packets),
+          "data" % (len(recorder.packets), sum(len(d) for _, _, _, d in recorder.packets),
                     len(ports)))
     stopped = {k: c for k, c in gone.items() if k != "gs_log" or c != 0}  # the lap may be over
     check(not stopped, "the replay of %d datagrams stopped no process (exited: %s)"

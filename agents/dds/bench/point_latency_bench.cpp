@@ -2,7 +2,8 @@
 // machine, through the same DdsFleetPort and QoS profiles as convoy_agent, in two processes.
 // The leader stamps each point with CLOCK_MONOTONIC (in seed_time_s); the follower, blocked
 // on the port's wait set as an agent would be, takes it and records now - stamp. Prints
-// p50 / p99 / max over the points and the count lost (must be 0: the stream is reliable).
+// p50 / p99 / p99.9 / max over the points and the count lost (must be 0: the stream is
+// reliable). The follower waits as long as the stream takes, plus a margin for discovery.
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -57,10 +58,10 @@ int follower(const convoy::dds::QosLibrary& qos, const convoy::dds::DdsOptions& 
         static_cast<std::size_t>(q * static_cast<double>(latency_us.size())))];
   };
   std::printf(
-      "point latency leader -> follower (%zu points, %s): p50 %.0f us, p99 %.0f us, max %.0f us, "
-      "lost %d\n",
-      latency_us.size(), qos.participant_profile().c_str(), pct(0.50), pct(0.99), latency_us.back(),
-      count - static_cast<int>(latency_us.size()));
+      "point latency leader -> follower (%zu points, %s): p50 %.0f us, p99 %.0f us, p99.9 %.0f "
+      "us, max %.0f us, lost %d\n",
+      latency_us.size(), qos.participant_profile().c_str(), pct(0.50), pct(0.99), pct(0.999),
+      latency_us.back(), count - static_cast<int>(latency_us.size()));
   return static_cast<int>(latency_us.size()) == count ? 0 : 1;
 }
 
@@ -73,8 +74,12 @@ int main(int argc, char** argv) {
   bool as_follower = false;
   convoy::dds::DdsOptions dds;
   dds.domain = 90;
-  app.add_option("--count", count, "points to send")->capture_default_str();
-  app.add_option("--rate-hz", rate_hz, "points per second")->capture_default_str();
+  app.add_option("--count", count, "points to send")
+      ->check(CLI::Range(1, 10'000'000))
+      ->capture_default_str();
+  app.add_option("--rate-hz", rate_hz, "points per second")
+      ->check(CLI::Range(0.1, 100'000.0))
+      ->capture_default_str();
   app.add_flag("--follower", as_follower, "(internal) run the follower side");
   convoy::dds::add_dds_options(app, dds);
   CLI11_PARSE(app, argc, argv);
@@ -82,12 +87,15 @@ int main(int argc, char** argv) {
     // The leader speaks as abe and the follower as ben (their enclaves under --secure).
     dds.default_identity(as_follower ? "ben" : "abe");
     const auto qos = convoy::dds::QosLibrary::load(dds, convoy::dds::all_roles());
-    if (as_follower) return follower(qos, dds, count, 60.0);
+    // The stream lasts count / rate; discovery and a loaded machine get a minute more.
+    if (as_follower) return follower(qos, dds, count, count / rate_hz + 60.0);
 
     std::vector<std::string> args = {argv[0],
                                      "--follower",
                                      "--count",
                                      std::to_string(count),
+                                     "--rate-hz",
+                                     std::to_string(rate_hz),
                                      "--domain",
                                      std::to_string(dds.domain),
                                      "--participant-profile",

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include "convoy/dds/discovery_range.h"
 #include "convoy/dds/network_emulation.h"
 #include "convoy/dds/security.h"
 #include "convoy/dds/static_discovery.h"
@@ -31,6 +32,7 @@ Participant::Participant(const QosLibrary& qos, const std::string& profile, int 
     throw DdsError("dds: participant profile '" + profile + "' not found in " + qos.file());
   }
   pq.name(name);
+  fit_discovery_range(pq, qos.fleet_vehicles().size());
   if (qos.enclave()) {
     check_handshake_fits(pq, *qos.enclave(), profile);
     install_security(pq, *qos.enclave());
