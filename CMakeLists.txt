@@ -97,6 +97,6 @@ set(CONVOY_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/convoy-dds)
 install(DIRECTORY missions qos DESTINATION ${CONVOY_SHARE_DIR})
 install(PROGRAMS scripts/plot_convoy.py scripts/demo_dds.py scripts/bench_dds.py
                  scripts/network_sweep.py DESTINATION ${CONVOY_SHARE_DIR}/scripts)
-install(FILES scripts/convoy_fleet.py scripts/network_kernel.py
+install(FILES scripts/convoy_fleet.py scripts/network_kernel.py scripts/rtps_wire.py
         DESTINATION ${CONVOY_SHARE_DIR}/scripts)
 install(PROGRAMS docker/ground_station.sh DESTINATION ${CONVOY_SHARE_DIR}/docker)
