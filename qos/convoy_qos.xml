@@ -26,7 +26,8 @@
 
     <!-- Transports. convoy_local: UDPv4 on the loopback interface only (nothing leaves the
          machine; loopback has no multicast, so discovery goes to unicast initial peers, and
-         maxInitialPeersRange covers up to 64 participants per domain). convoy_shm: shared
+         maxInitialPeersRange covers up to 64 participants per domain; each executable cuts it to
+         its fleet's size plus 16, discovery_range.h). convoy_shm: shared
          memory between local processes, for the user data. convoy_udp: UDPv4 on every
          interface with datagrams under a common MTU, for containers and hosts (shared memory
          does not cross network namespaces) and for packet-level network degradation.
@@ -121,7 +122,7 @@
       </rtps>
     </participant>
 
-    <!-- convoy_participant_udp for --secure: the DDS-Security handshake sends a certificate
+    <!-- convoy_participant_udp for secured runs: the DDS-Security handshake sends a certificate
          and a permissions document in one message that Fast DDS 2.9 cannot fragment (about
          4 kB), so its datagrams may be up to 8 kB (IP fragments them on the link). -->
     <participant profile_name="convoy_participant_udp_secure">
