@@ -105,6 +105,15 @@ int run(int argc, char** argv) {
     // The emulated network runs delays and caps at the sim's warp, which the bus clock tells.
     std::unique_ptr<convoy::dds::ClockReader> bus_clock;
     if (network) bus_clock = std::make_unique<convoy::dds::ClockReader>(bus);
+    const auto second_agent = [&] {
+      std::fprintf(stderr,
+                   "convoy_agent: another %s is live on fleet domain %d and started first: a "
+                   "second fleet on this domain? (give each its own --domain)\n",
+                   convoy::dds::vehicle_participant_name(name).c_str(), dds.fleet_domain());
+      return 2;
+    };
+    // Nothing goes out under this name before every live claim to it has been heard.
+    if (fleet.await_name_claims()) return second_agent();
     convoy::dds::DdsFleetPort port(fleet, name, convoy::dds::FleetEndpoint::kVehicle);
     convoy::dds::AgentBusLink link(bus, name);
     const convoy::agent::AgentParams agent_params = convoy::mission::agent_params_for(m, name);
@@ -123,13 +132,7 @@ int run(int argc, char** argv) {
     bool holding = false;   // navigation silent: the frontseat's zero thrust goes out
     std::uint64_t holds = 0;
     while (!convoy::shutdown_requested()) {
-      if (fleet.name_conflict()) {
-        std::fprintf(stderr,
-                     "convoy_agent: another %s is live on fleet domain %d and started first: a "
-                     "second fleet on this domain? (give each its own --domain)\n",
-                     convoy::dds::vehicle_participant_name(name).c_str(), dds.fleet_domain());
-        return 2;
-      }
+      if (fleet.name_conflict()) return second_agent();
       const auto nav = link.wait_nav(0.2);
       const auto wall_now = std::chrono::steady_clock::now();
       const double silent_wall_s = std::chrono::duration<double>(wall_now - last_nav_wall).count();

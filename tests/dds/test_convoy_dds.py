@@ -104,6 +104,12 @@ def nominal(out, domain):
     finally:
         fleet.stop()
     check_floors(log_path, "DDS run")
+    # The second abe must not have written a sample under the name: its node report alone
+    # makes the fleet take abe for restarted, and the chain re-forms around it.
+    for v in fleet.vehicles:
+        with open(os.path.join(out, "processes", "agent_%s.log" % v)) as f:
+            places = [ln.strip() for ln in f if ": t = " in ln and ("follower" in ln or "leader" in ln)]
+        check(len(places) == 1, "%s took one place and kept it (%s)" % (v, "; ".join(places)))
     stats = fleet.stats()
     for v in fleet.vehicles:
         s = stats.get("agent_" + v, {})
@@ -291,7 +297,7 @@ def restarts(out, domain):
         fleet.kill("sim_server_2", signal.SIGINT)
         killed.add("sim_server_2")
         os.unlink(state)
-        fleet.start_sim(duration_s=20, key="sim_server_3")
+        fleet.start_sim(duration_s=100, key="sim_server_3")
         fleet.wait("sim_server_3", timeout=120)
         alive, gone = fleet.running()
     finally:

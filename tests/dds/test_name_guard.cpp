@@ -37,6 +37,7 @@ TEST(NameGuard, ATieOfStartTimesGoesToTheLowerGuid) {
 }
 
 constexpr int kDomain = 173;
+constexpr int kDomainAwait = 175;  // ctest runs tests in parallel: a domain each
 
 TEST(NameGuard, ASecondParticipantOfOneNameSeesTheFirstAndTheFirstGoesOn) {
   DdsOptions o;
@@ -54,6 +55,20 @@ TEST(NameGuard, ASecondParticipantOfOneNameSeesTheFirstAndTheFirstGoesOn) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // time to hear the second too
   EXPECT_FALSE(first.name_conflict().has_value());
   EXPECT_FALSE(other.name_conflict().has_value());
+}
+
+// What a process calls before it creates its writers: the second of one name learns of the
+// first within the wait, and the first waits it out without a conflict.
+TEST(NameGuard, AwaitingTheClaimsFindsTheOlderParticipantBeforeAnythingIsWritten) {
+  DdsOptions o;
+  const QosLibrary qos = QosLibrary::load(o, all_roles());
+  Participant first(qos, kDomainAwait, "sim_server");
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  Participant second(qos, kDomainAwait, "sim_server");
+  const auto conflict = second.await_name_claims();
+  ASSERT_TRUE(conflict.has_value());
+  EXPECT_EQ(conflict->name, "sim_server");
+  EXPECT_FALSE(first.await_name_claims().has_value());
 }
 
 }  // namespace

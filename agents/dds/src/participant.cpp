@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <thread>
 
 #include "convoy/dds/discovery_range.h"
 #include "convoy/dds/network_emulation.h"
@@ -169,6 +170,20 @@ std::optional<WriterIdentity> Participant::writer_identity(const fdds::SampleInf
 
 bool Participant::is_own(const fdds::SampleInfo& info) const {
   return info.sample_identity.writer_guid().guidPrefix == participant_->guid().guidPrefix;
+}
+
+std::optional<NameClaim> Participant::await_name_claims() const {
+  const auto& period = participant_->get_qos()
+                           .wire_protocol()
+                           .builtin.discovery_config.leaseDuration_announcementperiod;
+  const double window_s = period.seconds + period.nanosec * 1e-9 + 0.5;
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::microseconds(static_cast<std::int64_t>(window_s * 1e6));
+  while (std::chrono::steady_clock::now() < until) {
+    if (auto conflict = name_conflict()) return conflict;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return name_conflict();
 }
 
 }  // namespace convoy::dds

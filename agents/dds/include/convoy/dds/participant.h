@@ -75,6 +75,14 @@ class Participant {
   /// A live participant of this one's name that started earlier (name_guard.h): this one
   /// should not go on. None so far.
   std::optional<NameClaim> name_conflict() const { return name_guard_->conflict(); }
+  /// Waits (wall clock) one announcement period of this participant's discovery and half a
+  /// second more, so that every live participant of this name has been heard, and returns the
+  /// conflict if there is one (sooner, as soon as it shows). Fast DDS 2.9 does not answer a
+  /// new participant at once: measured here, it hears an older one after 3 ms or after up to
+  /// one period. A process that writes under its name calls this before it creates its
+  /// writers: one sample from a second process of that name would make its peers take the
+  /// first for restarted.
+  std::optional<NameClaim> await_name_claims() const;
 
   /// Secured (QosLibrary::enclave()): every remote participant was authenticated.
   bool secured() const { return identities_ != nullptr; }
