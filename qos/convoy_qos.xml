@@ -7,8 +7,16 @@
   "lossy_radio" overrides a role as "lossy_radio.<role>_writer" (roles it leaves out keep the
   plain profile). tests/dds/test_qos_profiles.cpp loads every profile and checks its values.
 
-  Wall-clock durations (deadlines, leases, heartbeats) are sized for time warps 1 to 40: the
-  fastest stream (navigation, 10 Hz sim) then comes every 2.5 to 100 ms of wall time.
+  Wall-clock durations (leases, heartbeats) are sized for time warps 1 to 40: the fastest
+  stream (navigation, 10 Hz sim) then comes every 2.5 to 100 ms of wall time.
+
+  No profile sets a deadline, a lifespan or a topic liveliness lease. In Fast DDS 2.9 each of
+  them restarts a timer on every sample written or received, and every restart wakes the
+  participant's event thread: a fifth of the fleet's CPU at warp 10 (docs/performance.md).
+  What they would watch is watched in sim time by the code that acts on it: the agent drops a
+  contact or a neighbour error that goes silent (AgentParams, ConvoyPd), the frontseat zeroes
+  thrust on stale navigation, the sim server on stale commands, and a vehicle whose process
+  dies is noticed by its participant's lease as well.
 
   Every profile turns data sharing off. Fast DDS 2.9 picks it by itself (AUTO) for a bounded
   type between local processes (the sim clock): the writer then locks a mutex in each reader's
@@ -220,8 +228,8 @@
     </data_reader>
 
     <!-- Neighbour errors feed the coupling terms of Eq. 3/4: only the newest matters, and an
-         old one is worse than none. Best effort, the last sample per vehicle, and a 1 s
-         lifespan so that a silent neighbour's error expires on its own. -->
+         old one is worse than none. Best effort, the last sample per vehicle; the follower
+         drops an error older than its neighbour timeout (sim s). -->
     <data_writer profile_name="neighbour_error_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -236,7 +244,6 @@
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <lifespan><duration><sec>1</sec></duration></lifespan>
       </qos>
     </data_writer>
     <data_reader profile_name="neighbour_error_reader">
@@ -253,14 +260,13 @@
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <lifespan><duration><sec>1</sec></duration></lifespan>
       </qos>
     </data_reader>
 
     <!-- Node reports (position, speed, mode) are the contacts for collision avoidance and the
-         heartbeat of each vehicle: best effort (the next one comes soon), a 2 s deadline
-         (reports come every 0.5 sim s), and a 2 s liveliness lease: a vehicle whose
-         participant dies is noticed, and its follower re-targets the vehicle ahead. -->
+         heartbeat of each vehicle: best effort (the next one comes soon, every 0.5 sim s).
+         A vehicle whose reports stop is dropped by the agents after their peer timeouts (sim
+         s); one whose participant dies also by the participant's lease. -->
     <data_writer profile_name="node_report_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -275,12 +281,6 @@
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>2</sec></period></deadline>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>2</sec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>500000000</nanosec></announcement_period>
-        </liveliness>
       </qos>
     </data_writer>
     <data_reader profile_name="node_report_reader">
@@ -297,11 +297,6 @@
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>2</sec></period></deadline>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>2</sec></lease_duration>
-        </liveliness>
       </qos>
     </data_reader>
 
@@ -444,15 +439,14 @@
 
     <!-- Navigation and thruster commands are a control loop: only the newest sample is worth
          anything and a late one must not queue up behind it. Best effort, keep-last 1 per
-         vehicle, a 1 s deadline (a sample every 2.5 to 100 ms of wall time). The sim server
-         itself zeroes the thrust of a hull whose commands are older than 1 sim second. -->
+         vehicle. The sim server zeroes the thrust of a hull whose commands are older than 1
+         sim second, the frontseat the thrust it sends on navigation gone stale. -->
     <data_writer profile_name="navigation_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>1</sec></period></deadline>
       </qos>
     </data_writer>
     <data_reader profile_name="navigation_reader">
@@ -461,7 +455,6 @@
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>1</sec></period></deadline>
       </qos>
     </data_reader>
     <data_writer profile_name="thruster_command_writer">
@@ -470,7 +463,6 @@
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>1</sec></period></deadline>
       </qos>
     </data_writer>
     <data_reader profile_name="thruster_command_reader">
@@ -479,7 +471,6 @@
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>1</sec></period></deadline>
       </qos>
     </data_reader>
 
@@ -570,70 +561,6 @@
         <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
         <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
       </times>
-    </data_writer>
-    <!-- Node reports over a lossy link: several in a row can drop, so the deadline and the
-         liveliness lease are longer, and a vehicle is not declared dead for a burst. -->
-    <data_writer profile_name="lossy_radio.node_report_writer">
-      <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos>
-          <max_samples>500</max_samples>
-          <max_instances>500</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
-        </resourceLimitsQos>
-      </topic>
-      <qos>
-        <data_sharing><kind>OFF</kind></data_sharing>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>4</sec></period></deadline>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>500000000</nanosec></announcement_period>
-        </liveliness>
-      </qos>
-    </data_writer>
-    <data_reader profile_name="lossy_radio.node_report_reader">
-      <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos>
-          <max_samples>500</max_samples>
-          <max_instances>500</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
-        </resourceLimitsQos>
-      </topic>
-      <qos>
-        <data_sharing><kind>OFF</kind></data_sharing>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>4</sec></period></deadline>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-        </liveliness>
-      </qos>
-    </data_reader>
-    <!-- Neighbour errors over a lossy link: a longer lifespan, so that coupling does not
-         switch off for every dropped sample. -->
-    <data_writer profile_name="lossy_radio.neighbour_error_writer">
-      <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos>
-          <max_samples>500</max_samples>
-          <max_instances>500</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
-        </resourceLimitsQos>
-      </topic>
-      <qos>
-        <data_sharing><kind>OFF</kind></data_sharing>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
-        <lifespan><duration><sec>3</sec></duration></lifespan>
-      </qos>
     </data_writer>
 
     <!-- ==== the narrow_radio set: a telemetry radio of tens of kbit/s, for time warp 1 ====
@@ -760,29 +687,11 @@
         <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <lifespan><duration><sec>3</sec></duration></lifespan>
       </qos>
     </data_writer>
-    <data_reader profile_name="narrow_radio.neighbour_error_reader">
-      <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos>
-          <max_samples>500</max_samples>
-          <max_instances>500</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
-        </resourceLimitsQos>
-      </topic>
-      <qos>
-        <data_sharing><kind>OFF</kind></data_sharing>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
-        <lifespan><duration><sec>3</sec></duration></lifespan>
-      </qos>
-    </data_reader>
-    <!-- Node reports without liveliness or deadline, on both sides: with static discovery
-         a reader sees a remote writer's default QoS, and would not match it if it asked for
-         a lease or a deadline. The agents drop a contact whose reports stop by themselves. -->
+    <!-- Node reports: asynchronous, like every writer of this set. (No liveliness or
+         deadline, as everywhere: with static discovery a reader sees a remote writer's
+         default QoS, and would not match it if it asked for a lease or a deadline.) -->
     <data_writer profile_name="narrow_radio.node_report_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -800,22 +709,6 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
-    <data_reader profile_name="narrow_radio.node_report_reader">
-      <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos>
-          <max_samples>500</max_samples>
-          <max_instances>500</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
-        </resourceLimitsQos>
-      </topic>
-      <qos>
-        <data_sharing><kind>OFF</kind></data_sharing>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
-      </qos>
-    </data_reader>
     <data_writer profile_name="narrow_radio.task_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>

@@ -75,11 +75,7 @@ TEST_F(QosProfiles, TrajectoryPointsAreNeverLost) {
   EXPECT_GE(r.resource_limits().max_instances, 50);
 }
 
-TEST_F(QosProfiles, NeighbourErrorsExpire) {
-  for (const auto& q : {writer("neighbour_error_writer").lifespan().duration,
-                        reader("neighbour_error_reader").lifespan().duration}) {
-    EXPECT_DOUBLE_EQ(seconds(q), 1.0);
-  }
+TEST_F(QosProfiles, NeighbourErrorsKeepOnlyTheNewest) {
   const DataWriterQos w = writer("neighbour_error_writer");
   EXPECT_EQ(w.reliability().kind, BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(w.history().kind, KEEP_LAST_HISTORY_QOS);
@@ -87,18 +83,34 @@ TEST_F(QosProfiles, NeighbourErrorsExpire) {
   EXPECT_EQ(reader("neighbour_error_reader").reliability().kind, BEST_EFFORT_RELIABILITY_QOS);
 }
 
-TEST_F(QosProfiles, NodeReportsHaveADeadlineAndALease) {
+TEST_F(QosProfiles, NodeReportsAreBestEffortOnePerVehicle) {
   const DataWriterQos w = writer("node_report_writer");
   const DataReaderQos r = reader("node_report_reader");
   EXPECT_EQ(w.reliability().kind, BEST_EFFORT_RELIABILITY_QOS);
-  EXPECT_DOUBLE_EQ(seconds(w.deadline().period), 2.0);
-  EXPECT_EQ(w.liveliness().kind, AUTOMATIC_LIVELINESS_QOS);
-  EXPECT_DOUBLE_EQ(seconds(w.liveliness().lease_duration), 2.0);
-  EXPECT_LT(seconds(w.liveliness().announcement_period), seconds(w.liveliness().lease_duration));
-  // Offered <= requested, or the pair never matches.
-  EXPECT_LE(seconds(w.deadline().period), seconds(r.deadline().period));
-  EXPECT_LE(seconds(w.liveliness().lease_duration), seconds(r.liveliness().lease_duration));
+  EXPECT_EQ(w.history().depth, 1);
   EXPECT_GE(r.resource_limits().max_instances, 200);
+}
+
+// A deadline, a lifespan or a topic liveliness lease restarts a timer on every sample, and
+// each restart wakes the participant's event thread (a fifth of the fleet's CPU at warp 10):
+// no profile of any set has one. What they would watch is watched in sim time by the code.
+TEST_F(QosProfiles, NoProfileRestartsATimerPerSample) {
+  using eprosima::fastrtps::c_TimeInfinite;
+  for (const char* set : {"", "lossy_radio", "narrow_radio"}) {
+    DdsOptions o;
+    o.qos_set = set;
+    const QosLibrary lib = QosLibrary::load(o, all_roles());
+    for (const std::string& role : all_roles()) {
+      const DataWriterQos w = writer(lib.writer_profile(role));
+      const DataReaderQos r = reader(lib.reader_profile(role));
+      EXPECT_EQ(w.deadline().period, c_TimeInfinite) << set << " " << role;
+      EXPECT_EQ(r.deadline().period, c_TimeInfinite) << set << " " << role;
+      EXPECT_EQ(w.lifespan().duration, c_TimeInfinite) << set << " " << role;
+      EXPECT_EQ(r.lifespan().duration, c_TimeInfinite) << set << " " << role;
+      EXPECT_EQ(w.liveliness().lease_duration, c_TimeInfinite) << set << " " << role;
+      EXPECT_EQ(r.liveliness().lease_duration, c_TimeInfinite) << set << " " << role;
+    }
+  }
 }
 
 TEST_F(QosProfiles, TasksReachLateVehiclesAndBidsAreReliable) {
@@ -122,8 +134,6 @@ TEST_F(QosProfiles, ControlLoopTopicsKeepOnlyTheNewest) {
     EXPECT_EQ(w.history().kind, KEEP_LAST_HISTORY_QOS) << role;
     EXPECT_EQ(w.history().depth, 1) << role;
     EXPECT_EQ(r.history().depth, 1) << role;
-    EXPECT_DOUBLE_EQ(seconds(w.deadline().period), 1.0) << role;
-    EXPECT_LE(seconds(w.deadline().period), seconds(r.deadline().period)) << role;
   }
   EXPECT_EQ(writer("sim_clock_writer").reliability().kind, BEST_EFFORT_RELIABILITY_QOS);
 }
@@ -159,12 +169,10 @@ TEST_F(QosProfiles, LossyRadioSetOverridesSomeRolesAndKeepsTheRest) {
   const DataWriterQos w = writer(lossy.writer_profile(kRoleTrajectoryPoint));
   EXPECT_DOUBLE_EQ(seconds(w.reliable_writer_qos().times.heartbeatPeriod), 0.02);
   EXPECT_EQ(w.history().kind, KEEP_ALL_HISTORY_QOS);
-  const DataWriterQos nw = writer(lossy.writer_profile(kRoleNodeReport));
-  const DataReaderQos nr = reader(lossy.reader_profile(kRoleNodeReport));
-  EXPECT_DOUBLE_EQ(seconds(nw.liveliness().lease_duration), 4.0);
-  EXPECT_LE(seconds(nw.liveliness().lease_duration), seconds(nr.liveliness().lease_duration));
-  EXPECT_DOUBLE_EQ(seconds(writer(lossy.writer_profile(kRoleNeighbourError)).lifespan().duration),
-                   3.0);
+  // Node reports and neighbour errors are the plain ones: the agents' timeouts (sim s) ride
+  // out a burst of loss, not a longer lease or lifespan.
+  EXPECT_EQ(lossy.writer_profile(kRoleNodeReport), "node_report_writer");
+  EXPECT_EQ(lossy.writer_profile(kRoleNeighbourError), "neighbour_error_writer");
   for (const std::string& role : all_roles()) {
     EXPECT_EQ(writer(lossy.writer_profile(role)).data_sharing().kind(), OFF) << role;
     EXPECT_EQ(reader(lossy.reader_profile(role)).data_sharing().kind(), OFF) << role;

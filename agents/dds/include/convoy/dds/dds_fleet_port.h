@@ -3,7 +3,8 @@
 // participant, every entity from its QoS profile. publish() converts and writes; take_inbox()
 // takes everything the readers hold (own samples skipped). Trajectory points whose write fails
 // (a full KEEP_ALL history) are kept and retried on the next publish/take, so none is lost.
-// Vehicles whose node-report writer loses liveliness, or whose participant goes away, or
+// Vehicles whose participant goes away (it left, or its lease lapsed), whose node-report
+// writer loses liveliness (only a profile with a topic lease has that; ours have none), or
 // whose reports come from a new writer (the process restarted under its name), are reported
 // by take_lost_peers().
 
