@@ -186,8 +186,12 @@
     <!-- Trajectory points must not be lost: a missing point is a hole in the trail the
          follower steers along. Reliable, KEEP_ALL (a writer whose history fills up blocks for
          max_blocking_time and then write() fails; the agent keeps the point and retries), a
-         50 ms heartbeat so a lost point is repaired within a few control ticks, and
-         transient-local so a follower that matches late still gets the trail. -->
+         200 ms heartbeat, and transient-local so a follower that matches late still gets the
+         trail. A lost point is repaired within 0.2 s of wall time (2 sim s at warp 10), while
+         the follower steers for points metres behind its target (the stress circuit's 7 m are
+         about 6 sim s): the hole is filled before the follower gets there. Each heartbeat is answered by every
+         reader; at 50 ms they were two thirds of the points' datagrams at warp 10, and cost
+         7 % of the fleet's CPU (docs/performance.md). -->
     <data_writer profile_name="trajectory_point_writer">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -207,7 +211,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>0</sec><nanosec>200000000</nanosec></heartbeatPeriod>
       </times>
     </data_writer>
     <data_reader profile_name="trajectory_point_reader">

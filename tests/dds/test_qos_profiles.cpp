@@ -65,7 +65,7 @@ TEST_F(QosProfiles, TrajectoryPointsAreNeverLost) {
   EXPECT_EQ(w.reliability().kind, RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(w.history().kind, KEEP_ALL_HISTORY_QOS);
   EXPECT_EQ(w.durability().kind, TRANSIENT_LOCAL_DURABILITY_QOS);
-  EXPECT_DOUBLE_EQ(seconds(w.reliable_writer_qos().times.heartbeatPeriod), 0.05);
+  EXPECT_DOUBLE_EQ(seconds(w.reliable_writer_qos().times.heartbeatPeriod), 0.2);
   EXPECT_GE(w.resource_limits().max_samples_per_instance, 5000);
   EXPECT_LE(seconds(w.reliability().max_blocking_time), 0.05);  // a full history cannot stall
   const DataReaderQos r = reader("trajectory_point_reader");
