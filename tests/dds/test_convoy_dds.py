@@ -26,6 +26,7 @@ processes is removed; the test fails if any of its processes or /dev/shm files o
 import argparse
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -104,13 +105,20 @@ def nominal(out, domain):
     finally:
         fleet.stop()
     check_floors(log_path, "DDS run")
-    # The second abe must not have written a sample under the name: its node report alone
-    # makes the fleet take abe for restarted, and the chain re-forms around it.
-    for v in fleet.vehicles:
-        with open(os.path.join(out, "processes", "agent_%s.log" % v)) as f:
-            places = [ln.strip() for ln in f if ": t = " in ln and ("follower" in ln or "leader" in ln)]
-        check(len(places) == 1, "%s took one place and kept it (%s)" % (v, "; ".join(places)))
     stats = fleet.stats()
+    # The second abe must not have written a sample under the name: its node report alone
+    # makes the fleet take abe for restarted, and the chain re-forms around it. Counted while
+    # the log ran (the ground station's sim seconds, from its start at t >= 0): once it has
+    # stopped, the fleet is taken down and the survivors re-form as their peers leave.
+    logged_s = stats.get("gs_log", {}).get("sim_s", 0.0)
+    for v in fleet.vehicles:
+        places = []
+        for ln in fleet.log_text("agent_" + v).splitlines():
+            m = re.search(r": t = ([0-9.]+) s, (leader|follower)", ln)
+            if m and float(m.group(1)) <= logged_s:
+                places.append(ln.strip())
+        check(len(places) == 1, "%s took one place and kept it while the log ran (%s)"
+              % (v, "; ".join(places)))
     for v in fleet.vehicles:
         s = stats.get("agent_" + v, {})
         check(s.get("rejected", 0) >= 6, "%s dropped and counted %d malformed fleet samples"
