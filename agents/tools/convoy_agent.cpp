@@ -12,6 +12,9 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
 
 #include <algorithm>
 #include <cerrno>
@@ -39,6 +42,9 @@ namespace {
 constexpr int kStartAfresh = -1;
 /// Wall time without navigation that is a stall of this machine, not a lost sensor.
 constexpr double kHiccupWallS = 0.5;
+/// How often (wall) the loop looks for silence and for the end of the run while the ticks run
+/// on the DDS thread that receives navigation.
+constexpr int kLoopWakeMs = 200;
 /// Secured: wall time after which a participant that has heard no sim server, or no other
 /// vehicle while the clock runs, starts afresh. Fast DDS 2.9.1 never restarts a DDS-Security
 /// handshake that went wrong while both participants live; new participants (new GUIDs)
@@ -121,6 +127,11 @@ int run(int argc, char** argv) {
     const double stale_s = agent_params.frontseat.stale_timeout_s;
 
     const auto wall_start = std::chrono::steady_clock::now();
+    // The loop's state, shared by the DDS thread that receives navigation (one tick per
+    // sample, in on_nav) and this thread (silence, holding, exit), under `mutex`.
+    std::mutex mutex;
+    std::condition_variable woken;
+    std::optional<int> result;  // set when the run is over, with run()'s answer
     double last_stamp_s = -1.0;
     double first_stamp_s = -1.0;
     std::uint64_t ticks = 0;
@@ -131,37 +142,99 @@ int run(int argc, char** argv) {
     double sim_rate = 1.0;  // sim s per wall s, measured from the navigation stream
     bool holding = false;   // navigation silent: the frontseat's zero thrust goes out
     std::uint64_t holds = 0;
-    while (!convoy::shutdown_requested()) {
-      if (fleet.name_conflict()) return second_agent();
-      const auto nav = link.wait_nav(0.2);
-      const auto wall_now = std::chrono::steady_clock::now();
-      const double silent_wall_s = std::chrono::duration<double>(wall_now - last_nav_wall).count();
-      if (exit_idle_s > 0.0 && ticks > 0 && silent_wall_s > exit_idle_s) {
-        break;  // the sim server has stopped
-      }
-      if (!dds.secure_keystore.empty() && agent.snapshot().role == convoy::agent::Role::kIdle &&
-          port.counters().received == 0) {
-        // Idle and deaf: nothing of the autonomy is lost by starting afresh.
-        const auto since = ticks == 0 ? wall_start : first_nav_wall;
-        if (std::chrono::duration<double>(wall_now - since).count() > kHandshakeWatchdogWallS) {
-          std::fprintf(stderr,
-                       "convoy_agent %s: secured, and after %.0f s (wall) it has heard %s: a "
-                       "DDS-Security handshake that failed is never retried by Fast DDS 2.9, "
-                       "starting afresh\n",
-                       name.c_str(), kHandshakeWatchdogWallS,
-                       ticks == 0 ? "no navigation from the sim server"
-                                  : "no other vehicle while the clock runs");
-          return kStartAfresh;
-        }
-      }
-      if (nav && holding && nav->stamp_s < last_stamp_s - 0.5 * m.control_period_s) {
+
+    const auto tick = [&](const convoy::NavState& nav,
+                          std::chrono::steady_clock::time_point wall_now) {
+      if (holding && nav.stamp_s < last_stamp_s - 0.5 * m.control_period_s) {
         std::fprintf(stderr,
                      "convoy_agent %s: the sim clock came back at %.1f s, before %.1f s where "
                      "it stopped (a new sim run): starting afresh\n",
-                     name.c_str(), nav->stamp_s, last_stamp_s);
-        return kStartAfresh;
+                     name.c_str(), nav.stamp_s, last_stamp_s);
+        result = kStartAfresh;
+        woken.notify_all();
+        return;
       }
-      if (!nav || nav->stamp_s <= last_stamp_s) {
+      if (nav.stamp_s <= last_stamp_s) return;  // not newer: silence is judged by the loop
+      const double silent_wall_s = std::chrono::duration<double>(wall_now - last_nav_wall).count();
+      if (holding) {
+        std::fprintf(stderr, "convoy_agent %s: t = %.1f s, navigation back after %.1f s wall\n",
+                     name.c_str(), nav.stamp_s, silent_wall_s);
+        holding = false;
+      } else if (ticks > 0 && silent_wall_s > 0.0) {
+        // Sim seconds per wall second, smoothed over about ten ticks.
+        const double rate = std::clamp((nav.stamp_s - last_stamp_s) / silent_wall_s, 0.05, 1e3);
+        sim_rate = ticks == 1 ? rate : 0.9 * sim_rate + 0.1 * rate;
+      }
+      last_nav_wall = wall_now;
+      last_stamp_s = nav.stamp_s;
+      if (network) {
+        bus_clock->now_s(0.0);
+        network->set_clock(nav.stamp_s, bus_clock->warp());
+      }
+      if (first_stamp_s < 0.0) {
+        first_stamp_s = nav.stamp_s;
+        first_nav_wall = wall_now;
+      }
+      const convoy::frontseat::ThrusterPair cmd = agent.tick(nav.stamp_s, nav);
+      link.send(cmd, nav.stamp_s);
+      ++ticks;
+      const auto& snap = agent.snapshot();
+      if (verbose && snap.role != last_role) {
+        std::fprintf(stderr, "convoy_agent %s: t = %.1f s, %s%s%s\n", name.c_str(), nav.stamp_s,
+                     convoy::agent::to_string(snap.role), snap.target.empty() ? "" : " of ",
+                     snap.target.c_str());
+      }
+      if (verbose && snap.halted != last_halted) {
+        std::fprintf(stderr, "convoy_agent %s: t = %.1f s, %s\n", name.c_str(), nav.stamp_s,
+                     snap.halted ? "halted" : "resumed");
+      }
+      last_role = snap.role;
+      last_halted = snap.halted;
+    };
+    link.listen([&](const convoy::NavState& nav) {
+      const auto wall_now = std::chrono::steady_clock::now();
+      std::lock_guard<std::mutex> lock(mutex);
+      if (result) return;
+      try {
+        tick(nav, wall_now);
+      } catch (const std::exception& e) {  // not into the DDS thread: the run ends here
+        std::fprintf(stderr, "convoy_agent: %s\n", e.what());
+        result = 1;
+        woken.notify_all();
+      }
+    });
+
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      while (!result && !convoy::shutdown_requested()) {
+        woken.wait_for(lock, std::chrono::milliseconds(kLoopWakeMs));
+        if (result) break;
+        if (fleet.name_conflict()) {
+          result = second_agent();
+          break;
+        }
+        const auto wall_now = std::chrono::steady_clock::now();
+        const double silent_wall_s =
+            std::chrono::duration<double>(wall_now - last_nav_wall).count();
+        if (exit_idle_s > 0.0 && ticks > 0 && silent_wall_s > exit_idle_s) {
+          break;  // the sim server has stopped
+        }
+        if (!dds.secure_keystore.empty() && agent.snapshot().role == convoy::agent::Role::kIdle &&
+            port.counters().received == 0) {
+          // Idle and deaf: nothing of the autonomy is lost by starting afresh.
+          const auto since = ticks == 0 ? wall_start : first_nav_wall;
+          if (std::chrono::duration<double>(wall_now - since).count() > kHandshakeWatchdogWallS) {
+            std::fprintf(stderr,
+                         "convoy_agent %s: secured, and after %.0f s (wall) it has heard %s: a "
+                         "DDS-Security handshake that failed is never retried by Fast DDS 2.9, "
+                         "starting afresh\n",
+                         name.c_str(), kHandshakeWatchdogWallS,
+                         ticks == 0 ? "no navigation from the sim server"
+                                    : "no other vehicle while the clock runs");
+            result = kStartAfresh;
+            break;
+          }
+        }
         // Silent longer than the frontseat's stale timeout (sim s, at the measured rate), and
         // longer than a busy machine's scheduling hiccup: the frontseat's zero thrust goes
         // out, stamped as the last input.
@@ -177,43 +250,10 @@ int run(int argc, char** argv) {
           }
           holding = true;
         }
-        continue;
       }
-      if (holding) {
-        std::fprintf(stderr, "convoy_agent %s: t = %.1f s, navigation back after %.1f s wall\n",
-                     name.c_str(), nav->stamp_s, silent_wall_s);
-        holding = false;
-      } else if (ticks > 0 && silent_wall_s > 0.0) {
-        // Sim seconds per wall second, smoothed over about ten ticks.
-        const double rate = std::clamp((nav->stamp_s - last_stamp_s) / silent_wall_s, 0.05, 1e3);
-        sim_rate = ticks == 1 ? rate : 0.9 * sim_rate + 0.1 * rate;
-      }
-      last_nav_wall = wall_now;
-      last_stamp_s = nav->stamp_s;
-      if (network) {
-        bus_clock->now_s(0.0);
-        network->set_clock(nav->stamp_s, bus_clock->warp());
-      }
-      if (first_stamp_s < 0.0) {
-        first_stamp_s = nav->stamp_s;
-        first_nav_wall = wall_now;
-      }
-      const convoy::frontseat::ThrusterPair cmd = agent.tick(nav->stamp_s, *nav);
-      link.send(cmd, nav->stamp_s);
-      ++ticks;
-      const auto& snap = agent.snapshot();
-      if (verbose && snap.role != last_role) {
-        std::fprintf(stderr, "convoy_agent %s: t = %.1f s, %s%s%s\n", name.c_str(), nav->stamp_s,
-                     convoy::agent::to_string(snap.role), snap.target.empty() ? "" : " of ",
-                     snap.target.c_str());
-      }
-      if (verbose && snap.halted != last_halted) {
-        std::fprintf(stderr, "convoy_agent %s: t = %.1f s, %s\n", name.c_str(), nav->stamp_s,
-                     snap.halted ? "halted" : "resumed");
-      }
-      last_role = snap.role;
-      last_halted = snap.halted;
+      if (!result) result = 0;
     }
+    link.stop_listening();  // the state above is this thread's alone from here
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     const auto c = port.counters();
@@ -236,11 +276,11 @@ int run(int argc, char** argv) {
         static_cast<unsigned long long>(agent.snapshot().points_missing),
         static_cast<unsigned long long>(holds), network ? " " : "",
         network ? network->stats().c_str() : "");
+    return *result;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "convoy_agent: %s\n", e.what());
     return 1;
   }
-  return 0;
 }
 
 }  // namespace

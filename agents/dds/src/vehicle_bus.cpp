@@ -40,8 +40,17 @@ bool valid_thrust(double left_pct, double right_pct, double stamp_s) {
          std::abs(right_pct) <= 100.0 && stamp_s >= 0.0;
 }
 
+class AgentBusLink::NavListener : public fdds::DataReaderListener {
+ public:
+  explicit NavListener(AgentBusLink& link) : link_(link) {}
+  void on_data_available(fdds::DataReader*) override { link_.deliver(); }
+
+ private:
+  AgentBusLink& link_;
+};
+
 AgentBusLink::AgentBusLink(Participant& p, const std::string& vehicle)
-    : participant_(p), vehicle_(vehicle) {
+    : participant_(p), vehicle_(vehicle), listener_(new NavListener(*this)) {
   auto* nav = p.topic<convoy_idl::NavigationStatePubSubType>(navigation_topic(vehicle));
   auto* cmd = p.topic<convoy_idl::ThrusterCommandPubSubType>(thruster_command_topic(vehicle));
   nav_r_ = p.reader(nav, kRoleNavigation);
@@ -51,27 +60,52 @@ AgentBusLink::AgentBusLink(Participant& p, const std::string& vehicle)
 }
 
 AgentBusLink::~AgentBusLink() {
+  stop_listening();
   waitset_.detach_condition(nav_r_->get_statuscondition());
 }
 
-std::optional<NavState> AgentBusLink::wait_nav(double timeout_s) {
+std::optional<NavState> AgentBusLink::take_newest() {
   std::optional<NavState> newest;
-  auto drain = [&] {
-    for (const auto& s : take_all<convoy_idl::NavigationState>(nav_r_, &participant_)) {
-      const NavState n = nav_from_wire(s);
-      if (s.vehicle() != vehicle_ || !valid_nav(n)) {
-        ++rejected_;
-        continue;
-      }
-      if (!newest || n.stamp_s > newest->stamp_s) newest = n;
+  for (const auto& s : take_all<convoy_idl::NavigationState>(nav_r_, &participant_)) {
+    const NavState n = nav_from_wire(s);
+    if (s.vehicle() != vehicle_ || !valid_nav(n)) {
+      ++rejected_;
+      continue;
     }
-  };
-  drain();
-  if (newest) return newest;
+    if (!newest || n.stamp_s > newest->stamp_s) newest = n;
+  }
+  return newest;
+}
+
+std::optional<NavState> AgentBusLink::wait_nav(double timeout_s) {
+  if (auto newest = take_newest()) return newest;
   fdds::ConditionSeq active;
   waitset_.wait(active, wall(timeout_s));
-  drain();
-  return newest;
+  return take_newest();
+}
+
+void AgentBusLink::listen(std::function<void(const NavState&)> on_nav) {
+  {
+    std::lock_guard<std::mutex> lock(listen_mutex_);
+    on_nav_ = std::move(on_nav);
+  }
+  // Samples already waiting are delivered with the next one (10 per sim second).
+  nav_r_->set_listener(listener_.get(), fdds::StatusMask::data_available());
+}
+
+void AgentBusLink::stop_listening() {
+  nav_r_->set_listener(nullptr, fdds::StatusMask::none());
+  // Fast DDS 2.9 calls a reader's listener holding the reader's lock, which this takes: a
+  // call that picked up the listener before it was unset has ended when it returns.
+  nav_r_->get_unread_count();
+  std::lock_guard<std::mutex> lock(listen_mutex_);
+  on_nav_ = nullptr;
+}
+
+void AgentBusLink::deliver() {
+  std::lock_guard<std::mutex> lock(listen_mutex_);
+  if (!on_nav_) return;
+  if (const auto newest = take_newest()) on_nav_(*newest);
 }
 
 void AgentBusLink::send(const frontseat::ThrusterPair& command, double stamp_s) {

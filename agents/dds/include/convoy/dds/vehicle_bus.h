@@ -4,7 +4,11 @@
 // every hull's navigation and the clock and reads every hull's commands. Received samples are
 // checked here (finite, in range); rejected ones are counted and never used.
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +34,14 @@ class AgentBusLink {
   /// The newest navigation sample that arrives within timeout_s of wall time (older ones in
   /// the same batch are skipped: the control loop wants the latest).
   std::optional<NavState> wait_nav(double timeout_s);
+  /// Calls on_nav with the newest valid navigation sample of each delivery, on the DDS thread
+  /// that received it, until stop_listening(); wait_nav() is not to be used meanwhile. The
+  /// control loop then runs where the sample lands: one thread wake-up per tick fewer than
+  /// handing it to a thread of our own. on_nav should be short (it holds up that receive
+  /// thread) and may call send().
+  void listen(std::function<void(const NavState&)> on_nav);
+  /// When it returns, no call of on_nav is running and none will start.
+  void stop_listening();
   void send(const frontseat::ThrusterPair& command, double stamp_s);
   std::uint64_t rejected() const { return rejected_; }
   /// Commands whose write() failed (not sent).
@@ -41,8 +53,15 @@ class AgentBusLink {
   fdds::DataReader* nav_r_ = nullptr;
   fdds::DataWriter* cmd_w_ = nullptr;
   fdds::WaitSet waitset_;
-  std::uint64_t rejected_ = 0;
+  class NavListener;
+  std::unique_ptr<NavListener> listener_;
+  std::mutex listen_mutex_;  // on_nav_; taken inside the reader's lock, never around it
+  std::function<void(const NavState&)> on_nav_;
+  std::atomic<std::uint64_t> rejected_{0};
   std::uint64_t write_failures_ = 0;
+
+  std::optional<NavState> take_newest();
+  void deliver();
 };
 
 struct HullCommand {

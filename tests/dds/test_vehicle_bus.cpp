@@ -1,0 +1,182 @@
+// The vehicle bus between a sim server's and an agent's participant in one process (loopback
+// profile, a domain of its own per test): the agent hears its own hull's navigation, on the
+// DDS thread when it listens, the newest of each delivery, bad samples counted and never
+// passed on; after stop_listening() nothing more is called; commands reach the sim side.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "convoy/dds/topics.h"
+#include "convoy/dds/vehicle_bus.h"
+#include "convoy/dds/wire.h"
+#include "convoy_typesPubSubTypes.h"
+
+namespace convoy::dds {
+namespace {
+
+// ctest runs each test in its own process, in parallel: each gets its own domain.
+constexpr int kDomainListen = 176;
+constexpr int kDomainStop = 177;
+constexpr int kDomainCommands = 178;
+
+QosLibrary test_qos() {
+  return QosLibrary::load(DdsOptions{}, all_roles());
+}
+
+NavState nav_at(double stamp_s) {
+  NavState n;
+  n.x_m = 10.0 + stamp_s;
+  n.y_m = -5.0;
+  n.heading_deg = 90.0;
+  n.speed_mps = 1.2;
+  n.stamp_s = stamp_s;
+  return n;
+}
+
+template <typename Pred>
+bool eventually(Pred pred, double timeout_s = 5.0) {
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::milliseconds(static_cast<int>(timeout_s * 1000));
+  while (std::chrono::steady_clock::now() < until) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return pred();
+}
+
+// Waits until the sim side has matched the agent's reader and writer.
+void wait_connected(const SimBusLink& sim) {
+  ASSERT_TRUE(eventually([&] { return sim.connected(0); })) << "the bus never matched";
+}
+
+struct Heard {
+  std::mutex mutex;
+  std::vector<NavState> navs;
+  std::vector<std::thread::id> threads;
+  std::size_t size() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return navs.size();
+  }
+};
+
+TEST(AgentBusLink, ListeningHearsItsHullOnTheDdsThreadAndCountsBadSamples) {
+  const QosLibrary qos = test_qos();
+  Participant sim_p(qos, kDomainListen, "test_sim");
+  Participant agent_p(qos, kDomainListen, "test_agent_abe");
+  SimBusLink sim(sim_p, {"abe"});
+  AgentBusLink link(agent_p, "abe");
+  wait_connected(sim);
+
+  Heard heard;
+  link.listen([&](const NavState& n) {
+    std::lock_guard<std::mutex> lock(heard.mutex);
+    heard.navs.push_back(n);
+    heard.threads.push_back(std::this_thread::get_id());
+  });
+  // Published from a thread of its own: in one process Fast DDS delivers on the writer's
+  // thread, across processes on its receive thread; never on the thread that listens.
+  std::thread publisher([&] {
+    for (int i = 1; i <= 5; ++i) {
+      sim.publish_nav(0, nav_at(0.1 * i), 90.0);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  publisher.join();
+  ASSERT_TRUE(eventually([&] { return heard.size() >= 1; }));
+  ASSERT_TRUE(eventually([&] {
+    std::lock_guard<std::mutex> lock(heard.mutex);
+    return !heard.navs.empty() && heard.navs.back().stamp_s == nav_at(0.5).stamp_s;
+  })) << "the newest sample was never passed on";
+
+  // A sample that fails the plausibility check, on the hull's own topic, and one keyed with
+  // another hull's name: both counted, neither passed on.
+  fdds::DataWriter* forger = sim_p.writer(
+      sim_p.topic<convoy_idl::NavigationStatePubSubType>(navigation_topic("abe")), kRoleNavigation);
+  ASSERT_NE(forger, nullptr);
+  NavState wild = nav_at(0.6);
+  wild.speed_mps = 500.0;
+  convoy_idl::NavigationState w = nav_to_wire("abe", wild, 90.0);
+  ASSERT_TRUE(forger->write(&w));
+  convoy_idl::NavigationState other = nav_to_wire("ben", nav_at(0.7), 90.0);
+  ASSERT_TRUE(forger->write(&other));
+  ASSERT_TRUE(eventually([&] { return link.rejected() >= 2; }));
+  link.stop_listening();
+
+  std::lock_guard<std::mutex> lock(heard.mutex);
+  for (std::size_t i = 0; i < heard.navs.size(); ++i) {
+    EXPECT_LE(heard.navs[i].stamp_s, 0.5 + 1e-9);
+    EXPECT_NE(heard.threads[i], std::this_thread::get_id()) << "called on the caller's thread";
+    if (i > 0) {
+      EXPECT_GT(heard.navs[i].stamp_s, heard.navs[i - 1].stamp_s);
+    }
+  }
+  EXPECT_EQ(link.rejected(), 2u);
+}
+
+TEST(AgentBusLink, NothingIsCalledOnceStoppedAndWaitingWorksAgain) {
+  const QosLibrary qos = test_qos();
+  Participant sim_p(qos, kDomainStop, "test_sim");
+  Participant agent_p(qos, kDomainStop, "test_agent_abe");
+  SimBusLink sim(sim_p, {"abe"});
+  AgentBusLink link(agent_p, "abe");
+  wait_connected(sim);
+
+  std::atomic<int> calls{0};
+  std::atomic<bool> stopped{false};
+  std::atomic<int> after_stop{0};
+  link.listen([&](const NavState&) {
+    ++calls;
+    if (stopped) ++after_stop;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));  // a call in flight at stop
+  });
+  for (int i = 1; i <= 20; ++i) {
+    sim.publish_nav(0, nav_at(0.1 * i), 90.0);
+    if (i == 10) {
+      ASSERT_TRUE(eventually([&] { return calls > 0; }));
+      link.stop_listening();
+      stopped = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(after_stop.load(), 0);
+
+  // The samples that came after the stop wait for wait_nav(), newest first.
+  std::optional<NavState> got = link.wait_nav(1.0);
+  for (int i = 0; got && got->stamp_s < 2.0 - 1e-9 && i < 20; ++i) got = link.wait_nav(0.5);
+  ASSERT_TRUE(got.has_value());
+  EXPECT_DOUBLE_EQ(got->stamp_s, nav_at(2.0).stamp_s);
+}
+
+TEST(SimBusLink, TheNewestValidCommandPerHullArrives) {
+  const QosLibrary qos = test_qos();
+  Participant sim_p(qos, kDomainCommands, "test_sim");
+  Participant agent_p(qos, kDomainCommands, "test_agent_abe");
+  SimBusLink sim(sim_p, {"abe"});
+  AgentBusLink link(agent_p, "abe");
+  wait_connected(sim);
+
+  // Sent again until heard: the writer's side of the match may come after the reader's.
+  std::vector<HullCommand> got;
+  ASSERT_TRUE(eventually([&] {
+    link.send(frontseat::ThrusterPair{20.0, 30.0}, 1.0);
+    link.send(frontseat::ThrusterPair{40.0, 50.0}, 1.1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    for (const HullCommand& c : sim.take_commands()) got.push_back(c);
+    return !got.empty() && got.back().stamp_s == 1.1;
+  }));
+  EXPECT_EQ(got.back().index, 0u);
+  EXPECT_DOUBLE_EQ(got.back().left_pct, 40.0);
+  EXPECT_DOUBLE_EQ(got.back().right_pct, 50.0);
+  EXPECT_EQ(sim.rejected(), 0u);
+}
+
+}  // namespace
+}  // namespace convoy::dds
