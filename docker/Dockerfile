@@ -14,7 +14,7 @@ RUN rm -rf build build-* out \
 FROM debian:bookworm-slim
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
-      libfastrtps2.9 libfastcdr1 libprotobuf32 libfmt9 libedit2 \
+      libfastrtps2.9 libfastcdr1 libprotobuf32 libfmt9 libedit2 libcpp-httplib0.11 \
       fastdds-tools python3 python3-matplotlib \
  && rm -rf /var/lib/apt/lists/*
 # Only the installed tree: executables in /usr/local/bin, missions, QoS profiles and scripts in

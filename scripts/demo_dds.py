@@ -5,14 +5,18 @@ Starts the sim server, one convoy_agent per vehicle and the ground station (DDS 
 loopback and shared memory, no other server), posts the waypoint task, lets the convoy form
 by auction over DDS, shows the ground station's live status while it runs the stress circuit,
 and ends with Table I and the Fig. 7/8 plots from the ground station's log (out/demo/).
-Ctrl-C stops everything cleanly.
+While it runs, the ground station also serves the live map at http://127.0.0.1:8080/
+(`convoy_gs serve`; --no-serve to skip, --port for another port). Ctrl-C stops everything
+cleanly.
 """
 
 import argparse
 import os
+import re
 import signal
 import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import convoy_fleet  # noqa: E402
@@ -20,6 +24,27 @@ import convoy_fleet  # noqa: E402
 
 def interrupt(signum, frame):
     raise KeyboardInterrupt
+
+
+def serve_map(fleet, a):
+    """Starts convoy_gs serve (the live map) and prints its URL; on a port that is taken, on
+    a free one. A map that cannot start is said, and the demo goes on without it."""
+    extra = ["--allow-commands"] if a.allow_commands else []
+    for port in (a.port, 0):
+        key = "gs_serve" if port == a.port else "gs_serve_any_port"
+        p = fleet.start_gs(key, "serve", "--port", str(port), *extra)
+        path = os.path.join(fleet.workdir, key + ".log")
+        for _ in range(100):
+            text = open(path).read()
+            m = re.search(r"convoy_gs serve: (http://\S+/)", text)
+            if m:
+                print("demo: the live map is at %s" % m.group(1), flush=True)
+                return
+            if p.poll() is not None:
+                break
+            time.sleep(0.1)
+        print("demo: the live map did not start on port %d: %s"
+              % (port, (text.strip().splitlines() or ["no output"])[-1]), flush=True)
 
 
 def main():
@@ -40,6 +65,11 @@ def main():
     ap.add_argument("--secure", nargs="?", const="", default=None, metavar="KEYSTORE",
                     help="run with DDS-Security from KEYSTORE (default: OUT/keystore, made with "
                          "scripts/make-keystore if missing)")
+    ap.add_argument("--no-serve", action="store_true", help="no live map in the browser")
+    ap.add_argument("--port", type=int, default=8080,
+                    help="the live map's port on 127.0.0.1 (a free one if it is taken)")
+    ap.add_argument("--allow-commands", action="store_true",
+                    help="halt / resume buttons on the live map")
     a = ap.parse_args()
 
     os.makedirs(a.out, exist_ok=True)
@@ -73,6 +103,8 @@ def main():
         print("demo: sim server, %d agents and the ground station on DDS domains %d/%d, warp %g%s"
               % (len(fleet.vehicles), a.domain, a.domain + 1, a.warp,
                  ", secured from " + keystore if keystore else ""), flush=True)
+        if not a.no_serve:
+            serve_map(fleet, a)
         print("demo: " + convoy_fleet.run_convoy(fleet, log_path, laps=a.laps), flush=True)
         status = ["status", "--until-complete"]
         out = subprocess.DEVNULL if a.quiet else None
@@ -88,8 +120,9 @@ def main():
     print("demo: the ground station's report of %s" % os.path.relpath(log_path), flush=True)
     r = subprocess.run([os.path.join(convoy_fleet.BIN, "convoy_gs"), "report", log_path,
                         "--out", a.out], cwd=convoy_fleet.ROOT)
-    print("demo: plots and CSV in %s; the log replays with convoy_gs report %s --json"
-          % (os.path.relpath(a.out), os.path.relpath(log_path)))
+    print("demo: plots and CSV in %s; the log replays with convoy_gs report %s --json, and in "
+          "the browser with convoy_gs serve --log %s"
+          % (os.path.relpath(a.out), os.path.relpath(log_path), os.path.relpath(log_path)))
     return r.returncode
 
 

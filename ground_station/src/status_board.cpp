@@ -51,8 +51,12 @@ bool StatusBoard::route_complete() const {
                      [](const auto& entry) { return entry.second.route_complete; });
 }
 
-std::string StatusBoard::render(double now_s, double stale_s) const {
-  // Convoy order first (rank), then the rest by name.
+const fleet::NodeReport* StatusBoard::report(const std::string& name) const {
+  const auto it = reports_.find(name);
+  return it == reports_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> StatusBoard::convoy_order() const {
   std::vector<std::string> order = names();
   auto rank = [this](const std::string& n) {
     const auto it = status_.find(n);
@@ -64,6 +68,11 @@ std::string StatusBoard::render(double now_s, double stale_s) const {
   };
   std::stable_sort(order.begin(), order.end(),
                    [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+  return order;
+}
+
+std::string StatusBoard::render(double now_s, double stale_s) const {
+  const std::vector<std::string> order = convoy_order();
   std::string out = fmt::format("sim t = {:.1f} s, {} vehicles\n", now_s, order.size());
   out +=
       fmt::format("{:<8}{:<10}{:>3}  {:<8}{:<11}{:>8}{:>9}{:>7}{:>7}{:>4}  {}\n", "vehicle", "role",

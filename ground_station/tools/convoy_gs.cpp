@@ -10,17 +10,22 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <deque>
 #include <exception>
 #include <filesystem>
+#include <functional>
+#include <future>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
 #include "convoy/common/data_files.h"
@@ -30,6 +35,8 @@
 #include "convoy/gs/fleet_log.h"
 #include "convoy/gs/ground_station.h"
 #include "convoy/gs/log_report.h"
+#include "convoy/gs/map_frame.h"
+#include "convoy/gs/map_server.h"
 #include "convoy/gs/status_board.h"
 #include "convoy/metrics/run_report.h"
 #include "convoy/mission/mission_loader.h"
@@ -70,6 +77,13 @@ struct LogArgs {
 struct CommandArgs {
   std::string vehicle;  ///< empty: every vehicle
   double ack_timeout_s = 5.0;
+};
+struct ServeArgs {
+  convoy::gs::MapServerOptions server;
+  std::string log;            ///< replay this fleet log instead of the live fleet
+  double frame_step_s = 0.5;  ///< sim seconds between frames
+  double stale_s = 5.0;       ///< sim seconds unheard before a vehicle shows silent
+  CommandArgs command;
 };
 struct ReportArgs {
   std::string file;
@@ -384,8 +398,15 @@ int dump(const ReportArgs& a) {
 // vehicle it is for acknowledges it in its status or a.ack_timeout_s of wall time pass. "All"
 // means the mission's vehicles and any other vehicle heard. Prints who acknowledged and who
 // did not; exit 1 if anyone did not, 2 for a vehicle that is neither in the mission nor heard.
-int ground_command(Station& station, const Settings& s, convoy::fleet::GroundCommandKind kind,
-                   const CommandArgs& a) {
+// Every fleet sample heard meanwhile is also handed to `observe` (the map server's board).
+struct CommandOutcome {
+  int code = 0;      ///< the exit code of `convoy_gs halt` and the like
+  std::string text;  ///< what it says (one or two lines)
+};
+CommandOutcome send_ground_command(
+    Station& station, const Settings& s, convoy::fleet::GroundCommandKind kind,
+    const CommandArgs& a,
+    const std::function<void(const convoy::fleet::FleetMessage&)>& observe = {}) {
   using Clock = std::chrono::steady_clock;
   const char* name = convoy::fleet::to_string(kind);
   const auto m = mission_of(s);
@@ -396,6 +417,13 @@ int ground_command(Station& station, const Settings& s, convoy::fleet::GroundCom
   // Listen until the vehicles it is for are heard and their command readers discovered (a
   // volatile command sent earlier would not reach them), at most a few seconds.
   convoy::gs::StatusBoard board;
+  const auto poll = [&] {
+    auto inbox = gs.poll(0.05);
+    if (observe) {
+      for (const auto& msg : inbox) observe(msg);
+    }
+    return inbox;
+  };
   const auto heard_all = [&](const std::set<std::string>& want) {
     const auto reading = gs.vehicles_reading_commands();
     const auto names = board.names();
@@ -414,13 +442,13 @@ int ground_command(Station& station, const Settings& s, convoy::fleet::GroundCom
   }
   const auto listen_until = Clock::now() + std::chrono::milliseconds(3000);
   do {
-    for (const auto& msg : gs.poll(0.05)) board.update(msg);
+    for (const auto& msg : poll()) board.update(msg);
   } while (!convoy::shutdown_requested() && Clock::now() < listen_until && !heard_all(expected));
   // The vehicles discover this node's writer about when it discovers their readers; a sample
   // sent before they have would wait for the writer's next heartbeat. A moment more, then.
   const auto settle_until = Clock::now() + std::chrono::milliseconds(300);
   while (!convoy::shutdown_requested() && Clock::now() < settle_until) {
-    for (const auto& msg : gs.poll(0.05)) board.update(msg);
+    for (const auto& msg : poll()) board.update(msg);
   }
   const auto names = board.names();
   if (a.vehicle.empty()) {
@@ -429,12 +457,10 @@ int ground_command(Station& station, const Settings& s, convoy::fleet::GroundCom
              std::find(names.begin(), names.end(), a.vehicle) == names.end()) {
     std::string heard;
     for (const auto& n : names) heard += (heard.empty() ? "" : ", ") + n;
-    std::fprintf(stderr,
-                 "convoy_gs: %s: --vehicle '%s' is not a vehicle of %s and is not heard on "
-                 "fleet domain %d (heard: %s)\n",
-                 name, a.vehicle.c_str(), s.mission_path.c_str(), gs.fleet_domain(),
-                 heard.empty() ? "none" : heard.c_str());
-    return 2;
+    return {2, fmt::format("convoy_gs: {}: --vehicle '{}' is not a vehicle of {} and is not "
+                           "heard on fleet domain {} (heard: {})",
+                           name, a.vehicle, s.mission_path, gs.fleet_domain(),
+                           heard.empty() ? "none" : heard)};
   }
 
   convoy::fleet::GroundCommand c;
@@ -449,7 +475,7 @@ int ground_command(Station& station, const Settings& s, convoy::fleet::GroundCom
   };
   while (!convoy::shutdown_requested() && !tracker.complete() && seconds() < a.ack_timeout_s) {
     if (tracker.send_due(seconds())) gs.publish(tracker.command());
-    for (const auto& msg : gs.poll(0.05)) tracker.update(msg);
+    for (const auto& msg : poll()) tracker.update(msg);
   }
   const auto join = [](const auto& list) {
     std::string out;
@@ -457,16 +483,156 @@ int ground_command(Station& station, const Settings& s, convoy::fleet::GroundCom
     return out;
   };
   const std::string target = a.vehicle.empty() ? "every vehicle" : a.vehicle;
-  std::printf("%s (id %u) to %s at t = %.1f s: acknowledged by %s in %.2f s (%d sends)\n", name,
-              c.command_id, target.c_str(), c.stamp_s,
-              tracker.acknowledged().empty() ? "none" : join(tracker.acknowledged()).c_str(),
-              seconds(), tracker.sends());
+  CommandOutcome out{0, fmt::format("{} (id {}) to {} at t = {:.1f} s: acknowledged by {} in "
+                                    "{:.2f} s ({} sends)",
+                                    name, c.command_id, target, c.stamp_s,
+                                    tracker.acknowledged().empty() ? std::string("none")
+                                                                   : join(tracker.acknowledged()),
+                                    seconds(), tracker.sends())};
   if (!tracker.complete()) {
-    std::printf("%s NOT acknowledged by %s within %.1f s\n", name, join(tracker.missing()).c_str(),
-                a.ack_timeout_s);
-    std::fflush(stdout);
-    return 1;
+    out.code = 1;
+    out.text += fmt::format("\n{} NOT acknowledged by {} within {:.1f} s", name,
+                            join(tracker.missing()), a.ack_timeout_s);
   }
+  return out;
+}
+
+int ground_command(Station& station, const Settings& s, convoy::fleet::GroundCommandKind kind,
+                   const CommandArgs& a) {
+  const CommandOutcome out = send_ground_command(station, s, kind, a);
+  std::fprintf(out.code == 2 ? stderr : stdout, "%s\n", out.text.c_str());
+  std::fflush(stdout);
+  return out.code;
+}
+
+// The browser map (map_server.h): live from the fleet domain, or a fleet log replayed.
+int serve(Station& station, const Settings& s, const ServeArgs& a) {
+  using convoy::gs::MapFrame;
+  const auto m = mission_of(s);
+  nlohmann::json route = nlohmann::json::array();
+  for (const auto& p : m.waypoint.points) route.push_back({p.x_m, p.y_m});
+  nlohmann::json region = nlohmann::json::array();
+  for (const auto& p : m.op_region.polygon) region.push_back({p.x_m, p.y_m});
+  nlohmann::json vehicles = nlohmann::json::array();
+  for (const auto& v : m.vehicles) vehicles.push_back(v.name);
+  const double in_range_m =
+      convoy::mission::agent_params_for(m, m.vehicles.front().name).in_range_tolerance_m;
+  const bool live = a.log.empty();
+  nlohmann::json info{{"mode", live ? "live" : "replay"},
+                      {"route", route},
+                      {"region", region},
+                      {"vehicles", vehicles},
+                      {"in_range_m", in_range_m},
+                      {"stale_s", a.stale_s},
+                      {"mission", s.mission_path}};
+
+  // Commands from the page run on this thread, the one that owns the DDS node.
+  struct Pending {
+    convoy::fleet::GroundCommandKind kind;
+    std::string vehicle;
+    std::promise<convoy::gs::CommandReply> reply;
+  };
+  std::mutex pending_mutex;
+  std::deque<std::shared_ptr<Pending>> pending;
+  const double reply_wait_s = a.command.ack_timeout_s + 10.0;
+  const auto hook = [&](convoy::fleet::GroundCommandKind kind, const std::string& vehicle) {
+    auto p = std::make_shared<Pending>();
+    p->kind = kind;
+    p->vehicle = vehicle;
+    auto done = p->reply.get_future();
+    {
+      std::lock_guard<std::mutex> lock(pending_mutex);
+      pending.push_back(p);
+    }
+    if (done.wait_for(std::chrono::duration<double>(reply_wait_s)) != std::future_status::ready) {
+      return convoy::gs::CommandReply{504, {{"error", "the ground station did not answer"}}};
+    }
+    return done.get();
+  };
+
+  std::optional<convoy::gs::FleetLog> log;
+  if (!live) {
+    log = convoy::gs::read_log(a.log);
+    for (const auto& msg : log->messages) {
+      if (auto r = convoy::gs::route_of(msg.message)) {
+        route = nlohmann::json::array();
+        for (const auto& p : *r) route.push_back({p.x_m, p.y_m});
+      }
+    }
+    info["route"] = route;
+    info["log"] = a.log;
+  }
+  convoy::gs::MapServer server(a.server, info, hook);
+  if (log) server.set_frames(convoy::gs::replay_frames(*log, a.frame_step_s, a.stale_s));
+  GroundStation* gs = live ? &station.get(a.server.allow_commands) : nullptr;
+  if (gs != nullptr) server.set_info("fleet_domain", gs->fleet_domain());
+  server.start();
+  std::printf("convoy_gs serve: http://%s:%d/ (%s%s)\n", a.server.bind.c_str(), server.port(),
+              live ? "live" : "replay of ", live ? "" : a.log.c_str());
+  std::fflush(stdout);
+
+  convoy::gs::StatusBoard board;
+  convoy::gs::PticCounter ptic;
+  std::optional<double> next_frame_s;
+  std::uint64_t frames = 0;
+  const auto started = std::chrono::steady_clock::now();
+  while (!convoy::shutdown_requested()) {
+    if (gs == nullptr) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      continue;
+    }
+    for (const auto& msg : gs->poll(0.05)) {
+      board.update(msg);
+      if (auto r = convoy::gs::route_of(msg)) {
+        nlohmann::json points = nlohmann::json::array();
+        for (const auto& p : *r) points.push_back({p.x_m, p.y_m});
+        server.set_info("route", points);
+      }
+    }
+    std::optional<double> now;
+    try {
+      now = gs->now_s(0.0);
+    } catch (const std::runtime_error&) {  // no sim clock yet: no frame yet
+    }
+    if (now && (!next_frame_s || *now >= *next_frame_s || *now < *next_frame_s - 60.0)) {
+      MapFrame f = convoy::gs::make_frame(board, *now, a.stale_s);
+      ptic.count(f);
+      server.push(f);
+      ++frames;
+      next_frame_s = *now + a.frame_step_s;
+    }
+    std::shared_ptr<Pending> job;
+    {
+      std::lock_guard<std::mutex> lock(pending_mutex);
+      if (!pending.empty()) {
+        job = pending.front();
+        pending.pop_front();
+      }
+    }
+    if (job) {
+      CommandArgs args = a.command;
+      args.vehicle = job->vehicle;
+      const CommandOutcome out =
+          send_ground_command(station, s, job->kind, args,
+                              [&](const convoy::fleet::FleetMessage& msg) { board.update(msg); });
+      std::printf("convoy_gs serve: %s\n", out.text.c_str());
+      std::fflush(stdout);
+      job->reply.set_value({out.code == 0   ? 200
+                            : out.code == 2 ? 404
+                                            : 504,
+                            {{"ok", out.code == 0}, {"text", out.text}}});
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(pending_mutex);
+    for (auto& p : pending)
+      p->reply.set_value({503, {{"error", "the ground station is stopping"}}});
+    pending.clear();
+  }
+  server.stop();
+  std::fprintf(stderr, "convoy_gs serve: stats wall_s=%.1f cpu_s=%.3f frames=%llu\n",
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+               convoy::process_cpu_seconds(), static_cast<unsigned long long>(frames));
   return 0;
 }
 
@@ -547,6 +713,29 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
         ->capture_default_str()
         ->check(CLI::Range(0.1, 600.0));
   }
+  ServeArgs va;
+  auto* sv = app.add_subcommand("serve", "the live map (or a log's replay) in the browser");
+  sv->add_option("--port", va.server.port, "TCP port (0: any free one)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535));
+  sv->add_option("--bind", va.server.bind, "address to listen on")->capture_default_str();
+  sv->add_option("--log", va.log, "replay this fleet log instead of the live fleet")
+      ->check(CLI::ExistingFile);
+  sv->add_flag("--allow-commands", va.server.allow_commands,
+               "show halt / resume on the page (the same commands as convoy_gs halt / resume)");
+  sv->add_option("--push-hz", va.server.push_hz, "live frames pushed to a page per wall second")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 100.0));
+  sv->add_option("--frame-step-s", va.frame_step_s, "sim seconds between frames")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 60.0));
+  sv->add_option("--stale-s", va.stale_s, "sim seconds unheard before a vehicle shows silent")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 3600.0));
+  sv->add_option("--ack-timeout-s", va.command.ack_timeout_s,
+                 "wall seconds a command from the page waits for every acknowledgement")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 600.0));
   CLI::App* con = nullptr;
   if (!interactive) con = app.add_subcommand("console", "interactive prompt for these commands");
   try {
@@ -574,6 +763,7 @@ int run(int argc, const char* const* argv, Station* station_in, Settings& s, boo
   if (*pe) return peers(station, peers_wait_s);
   if (*rp) return report(ra);
   if (*dp) return dump(ra);
+  if (*sv) return serve(station, s, va);
   if (*halt) return ground_command(station, s, convoy::fleet::GroundCommandKind::kHalt, ca);
   if (*resume) return ground_command(station, s, convoy::fleet::GroundCommandKind::kResume, ca);
   if (*ret) return ground_command(station, s, convoy::fleet::GroundCommandKind::kReturn, ca);

@@ -81,18 +81,23 @@ TEST(AgentBusLink, ListeningHearsItsHullOnTheDdsThreadAndCountsBadSamples) {
     heard.threads.push_back(std::this_thread::get_id());
   });
   // Published from a thread of its own: in one process Fast DDS delivers on the writer's
-  // thread, across processes on its receive thread; never on the thread that listens.
+  // thread, across processes on its receive thread; never on the thread that listens. Sent
+  // until the first is heard (the reader's side of the match may come after the writer's),
+  // then five more.
+  int last = 0;
   std::thread publisher([&] {
-    for (int i = 1; i <= 5; ++i) {
-      sim.publish_nav(0, nav_at(0.1 * i), 90.0);
+    for (int extra = 0; extra < 5 && last < 1000;) {
+      sim.publish_nav(0, nav_at(0.1 * ++last), 90.0);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (heard.size() > 0) ++extra;
     }
   });
   publisher.join();
-  ASSERT_TRUE(eventually([&] { return heard.size() >= 1; }));
+  ASSERT_LT(last, 1000) << "no navigation was ever heard";
+  const double newest_s = nav_at(0.1 * last).stamp_s;
   ASSERT_TRUE(eventually([&] {
     std::lock_guard<std::mutex> lock(heard.mutex);
-    return !heard.navs.empty() && heard.navs.back().stamp_s == nav_at(0.5).stamp_s;
+    return !heard.navs.empty() && heard.navs.back().stamp_s == newest_s;
   })) << "the newest sample was never passed on";
 
   // A sample that fails the plausibility check, on the hull's own topic, and one keyed with
@@ -100,18 +105,18 @@ TEST(AgentBusLink, ListeningHearsItsHullOnTheDdsThreadAndCountsBadSamples) {
   fdds::DataWriter* forger = sim_p.writer(
       sim_p.topic<convoy_idl::NavigationStatePubSubType>(navigation_topic("abe")), kRoleNavigation);
   ASSERT_NE(forger, nullptr);
-  NavState wild = nav_at(0.6);
+  NavState wild = nav_at(newest_s + 0.1);
   wild.speed_mps = 500.0;
   convoy_idl::NavigationState w = nav_to_wire("abe", wild, 90.0);
   ASSERT_TRUE(forger->write(&w));
-  convoy_idl::NavigationState other = nav_to_wire("ben", nav_at(0.7), 90.0);
+  convoy_idl::NavigationState other = nav_to_wire("ben", nav_at(newest_s + 0.2), 90.0);
   ASSERT_TRUE(forger->write(&other));
   ASSERT_TRUE(eventually([&] { return link.rejected() >= 2; }));
   link.stop_listening();
 
   std::lock_guard<std::mutex> lock(heard.mutex);
   for (std::size_t i = 0; i < heard.navs.size(); ++i) {
-    EXPECT_LE(heard.navs[i].stamp_s, 0.5 + 1e-9);
+    EXPECT_LE(heard.navs[i].stamp_s, newest_s + 1e-9);
     EXPECT_NE(heard.threads[i], std::this_thread::get_id()) << "called on the caller's thread";
     if (i > 0) {
       EXPECT_GT(heard.navs[i].stamp_s, heard.navs[i - 1].stamp_s);
@@ -136,10 +141,17 @@ TEST(AgentBusLink, NothingIsCalledOnceStoppedAndWaitingWorksAgain) {
     if (stopped) ++after_stop;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));  // a call in flight at stop
   });
-  for (int i = 1; i <= 20; ++i) {
-    sim.publish_nav(0, nav_at(0.1 * i), 90.0);
+  // Sent until heard (the match may be half made), a few more, then the stop while samples
+  // keep coming.
+  int last = 0;
+  ASSERT_TRUE(eventually([&] {
+    sim.publish_nav(0, nav_at(0.1 * ++last), 90.0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    return calls > 0;
+  }));
+  for (int i = 0; i < 20; ++i) {
+    sim.publish_nav(0, nav_at(0.1 * ++last), 90.0);
     if (i == 10) {
-      ASSERT_TRUE(eventually([&] { return calls > 0; }));
       link.stop_listening();
       stopped = true;
     }
@@ -149,10 +161,11 @@ TEST(AgentBusLink, NothingIsCalledOnceStoppedAndWaitingWorksAgain) {
   EXPECT_EQ(after_stop.load(), 0);
 
   // The samples that came after the stop wait for wait_nav(), newest first.
+  const double newest_s = nav_at(0.1 * last).stamp_s;
   std::optional<NavState> got = link.wait_nav(1.0);
-  for (int i = 0; got && got->stamp_s < 2.0 - 1e-9 && i < 20; ++i) got = link.wait_nav(0.5);
+  for (int i = 0; got && got->stamp_s < newest_s && i < 20; ++i) got = link.wait_nav(0.5);
   ASSERT_TRUE(got.has_value());
-  EXPECT_DOUBLE_EQ(got->stamp_s, nav_at(2.0).stamp_s);
+  EXPECT_DOUBLE_EQ(got->stamp_s, newest_s);
 }
 
 TEST(SimBusLink, TheNewestValidCommandPerHullArrives) {

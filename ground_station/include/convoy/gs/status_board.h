@@ -28,6 +28,10 @@ class StatusBoard {
   std::optional<double> last_heard_s(const std::string& name) const;
   /// The newest status of `name`, if any.
   const fleet::ConvoyStatus* status(const std::string& name) const;
+  /// The newest node report of `name`, if any.
+  const fleet::NodeReport* report(const std::string& name) const;
+  /// Every vehicle heard: the convoy's (leader and followers) by rank, then the rest by name.
+  std::vector<std::string> convoy_order() const;
   /// True once a leader reports its route complete.
   bool route_complete() const;
 
