@@ -51,10 +51,23 @@ bool eventually(Pred pred, double timeout_s = 5.0) {
   return pred();
 }
 
-// Waits until the sim side has matched the agent's reader and writer.
-void wait_connected(const SimBusLink& sim) {
-  ASSERT_TRUE(eventually([&] { return sim.connected(0); })) << "the bus never matched";
-}
+// A sim server's and an agent's side of one hull's bus, on a domain of their own, matched.
+struct Bus {
+  explicit Bus(int domain)
+      : qos(test_qos()),
+        sim_p(qos, domain, "test_sim"),
+        agent_p(qos, domain, "test_agent_abe"),
+        sim(sim_p, {"abe"}),
+        link(agent_p, "abe") {
+    connected = eventually([&] { return sim.connected(0); });
+  }
+  QosLibrary qos;
+  Participant sim_p;
+  Participant agent_p;
+  SimBusLink sim;
+  AgentBusLink link;
+  bool connected = false;
+};
 
 struct Heard {
   std::mutex mutex;
@@ -67,12 +80,10 @@ struct Heard {
 };
 
 TEST(AgentBusLink, ListeningHearsItsHullOnTheDdsThreadAndCountsBadSamples) {
-  const QosLibrary qos = test_qos();
-  Participant sim_p(qos, kDomainListen, "test_sim");
-  Participant agent_p(qos, kDomainListen, "test_agent_abe");
-  SimBusLink sim(sim_p, {"abe"});
-  AgentBusLink link(agent_p, "abe");
-  wait_connected(sim);
+  Bus bus(kDomainListen);
+  ASSERT_TRUE(bus.connected) << "the bus never matched";
+  SimBusLink& sim = bus.sim;
+  AgentBusLink& link = bus.link;
 
   Heard heard;
   link.listen([&](const NavState& n) {
@@ -102,8 +113,9 @@ TEST(AgentBusLink, ListeningHearsItsHullOnTheDdsThreadAndCountsBadSamples) {
 
   // A sample that fails the plausibility check, on the hull's own topic, and one keyed with
   // another hull's name: both counted, neither passed on.
-  fdds::DataWriter* forger = sim_p.writer(
-      sim_p.topic<convoy_idl::NavigationStatePubSubType>(navigation_topic("abe")), kRoleNavigation);
+  fdds::DataWriter* forger = bus.sim_p.writer(
+      bus.sim_p.topic<convoy_idl::NavigationStatePubSubType>(navigation_topic("abe")),
+      kRoleNavigation);
   ASSERT_NE(forger, nullptr);
   NavState wild = nav_at(newest_s + 0.1);
   wild.speed_mps = 500.0;
@@ -126,12 +138,10 @@ TEST(AgentBusLink, ListeningHearsItsHullOnTheDdsThreadAndCountsBadSamples) {
 }
 
 TEST(AgentBusLink, NothingIsCalledOnceStoppedAndWaitingWorksAgain) {
-  const QosLibrary qos = test_qos();
-  Participant sim_p(qos, kDomainStop, "test_sim");
-  Participant agent_p(qos, kDomainStop, "test_agent_abe");
-  SimBusLink sim(sim_p, {"abe"});
-  AgentBusLink link(agent_p, "abe");
-  wait_connected(sim);
+  Bus bus(kDomainStop);
+  ASSERT_TRUE(bus.connected) << "the bus never matched";
+  SimBusLink& sim = bus.sim;
+  AgentBusLink& link = bus.link;
 
   std::atomic<int> calls{0};
   std::atomic<bool> stopped{false};
@@ -169,12 +179,10 @@ TEST(AgentBusLink, NothingIsCalledOnceStoppedAndWaitingWorksAgain) {
 }
 
 TEST(SimBusLink, TheNewestValidCommandPerHullArrives) {
-  const QosLibrary qos = test_qos();
-  Participant sim_p(qos, kDomainCommands, "test_sim");
-  Participant agent_p(qos, kDomainCommands, "test_agent_abe");
-  SimBusLink sim(sim_p, {"abe"});
-  AgentBusLink link(agent_p, "abe");
-  wait_connected(sim);
+  Bus bus(kDomainCommands);
+  ASSERT_TRUE(bus.connected) << "the bus never matched";
+  SimBusLink& sim = bus.sim;
+  AgentBusLink& link = bus.link;
 
   // Sent again until heard: the writer's side of the match may come after the reader's.
   std::vector<HullCommand> got;

@@ -125,15 +125,21 @@ def by_vehicle(records):
     return out
 
 
-def live_part(d, fleet, out, log_path):
-    fleet.start_gs("gs_serve", "serve", "--port", "0", "--allow-commands",
-                   "--ack-timeout-s", "10")
-    url = served_url(os.path.join(fleet.workdir, "gs_serve.log"))
-    check(url is not None, "convoy_gs serve prints the page's URL")
+def open_map(d, fleet, key, *args):
+    """Starts convoy_gs serve (process `key`) and loads its page; False if it never served."""
+    fleet.start_gs(key, "serve", "--port", "0", *args)
+    url = served_url(os.path.join(fleet.workdir, key + ".log"))
+    check(url is not None, "convoy_gs serve %s prints the page's URL" % " ".join(args))
     if url is None:
-        return
+        return False
     d.get(url)
     wait_for(lambda: page(d)["ready"], 20)
+    return True
+
+
+def live_part(d, fleet, out, log_path):
+    if not open_map(d, fleet, "gs_serve", "--allow-commands", "--ack-timeout-s", "10"):
+        return
     check("no fleet heard yet" in page(d)["notice"],
           "before the fleet starts the page says no fleet is heard: %r" % page(d)["notice"])
 
@@ -194,13 +200,8 @@ def live_part(d, fleet, out, log_path):
 
 
 def replay_part(d, fleet, out, log_path):
-    fleet.start_gs("gs_replay", "serve", "--port", "0", "--log", log_path)
-    url = served_url(os.path.join(fleet.workdir, "gs_replay.log"))
-    check(url is not None, "convoy_gs serve --log prints the page's URL")
-    if url is None:
+    if not open_map(d, fleet, "gs_replay", "--log", log_path):
         return
-    d.get(url)
-    wait_for(lambda: page(d)["ready"], 20)
     check(d.find_element("id", "replay").is_displayed(), "the replay controls are shown")
 
     def slide(fraction):
