@@ -47,8 +47,13 @@ std::vector<std::string> order_at(const std::map<std::string, fleet::ConvoyStatu
 
 // Node reports come every 0.5 sim s: longer without one is a gap in the log.
 constexpr double kGapS = 2.0;
-// At most this many track samples in one report: twenty vehicles for 34 hours at 0.5 s.
-constexpr double kMaxTrackSamples = 5e6;
+// At most this many track samples in one report: twenty vehicles for 13.9 hours at 0.5 s.
+constexpr double kMaxTrackSamples = 2e6;
+
+bool names_each_once(std::vector<std::string> names) {
+  std::sort(names.begin(), names.end());
+  return std::adjacent_find(names.begin(), names.end()) == names.end();
+}
 
 }  // namespace
 
@@ -102,7 +107,8 @@ metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& opt
   for (const LoggedMessage& m : log.messages) {
     if (const auto* t = std::get_if<fleet::Task>(&m.message)) {
       if (t->kind == fleet::TaskKind::kWaypoint && start_s < 0.0) start_s = t->posted_s;
-      if (t->chain.size() > chain.size()) chain = t->chain;
+      // A chain naming a vehicle twice is no convoy's (and would sample its tracks twice over).
+      if (t->chain.size() > chain.size() && names_each_once(t->chain)) chain = t->chain;
     } else if (const auto* s = std::get_if<fleet::ConvoyStatus>(&m.message)) {
       if (end_s < 0.0 && s->route_complete) end_s = s->stamp_s;
       statuses.push_back(*s);
@@ -133,6 +139,12 @@ metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& opt
                              " vehicles: more than any run (a corrupt log?)");
   }
 
+  const std::size_t samples = end_s - start_s + 1e-9 >= 0.0
+                                  ? static_cast<std::size_t>(std::floor((end_s - start_s + 1e-9) /
+                                                                        options.sample_period_s)) +
+                                        1
+                                  : 0;
+
   metrics::RunResult r;
   r.policy = header_policy(log.header);
   r.agents = log.header.vehicles();
@@ -148,10 +160,10 @@ metrics::RunResult report_from_log(const FleetLog& log, const ReportOptions& opt
     if (it == reports.end()) return track;
     const auto& list = it->second;
     std::size_t j = 0;
-    // By index: t += period would stand still at stamps too large for the period's bits.
-    for (std::size_t i = 0;; ++i) {
+    // Counted, not stepped until t passes end_s: at stamps too large for the period's bits
+    // (a hostile log) t would stand still and the loop never end.
+    for (std::size_t i = 0; i < samples; ++i) {
       const double t = start_s + static_cast<double>(i) * options.sample_period_s;
-      if (!(t <= end_s + 1e-9)) break;
       while (j + 1 < list.size() && list[j + 1].stamp_s <= t) ++j;
       const fleet::NodeReport& a = list[j];
       const fleet::NodeReport& b = j + 1 < list.size() ? list[j + 1] : list[j];

@@ -1,7 +1,9 @@
 #include "convoy/gs/map_frame.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace convoy::gs {
 
@@ -80,21 +82,47 @@ std::vector<MapFrame> replay_frames(const FleetLog& log, double step_s, double s
   if (!(step_s > 0.0)) throw std::invalid_argument("replay_frames: step_s must be > 0");
   std::vector<MapFrame> frames;
   if (log.messages.empty()) return frames;
+  const double first_s = log.messages.front().received_sim_s;
+  double last_s = first_s;
+  for (const LoggedMessage& m : log.messages) last_s = std::max(last_s, m.received_sim_s);
+  // Receive times too large for the step's bits (a hostile log) would make the frames' time
+  // stand still; and the frames are counted, so that no log makes more than the bound.
+  const double far_s = std::max(std::abs(first_s), std::abs(last_s));
+  if (!(far_s + step_s > far_s)) {
+    throw std::runtime_error("replay: receive times of " + std::to_string(far_s) +
+                             " s are too large for a step of " + std::to_string(step_s) +
+                             " s (a corrupt log?)");
+  }
+  const double span_frames = (last_s - first_s) / step_s;
+  if (!(span_frames < static_cast<double>(kMaxReplayFrames))) {
+    throw std::runtime_error("replay: the log's receive times span " + std::to_string(first_s) +
+                             " to " + std::to_string(last_s) + " s, more than " +
+                             std::to_string(kMaxReplayFrames) + " frames of " +
+                             std::to_string(step_s) + " s (a corrupt log, or a step too small)");
+  }
+  const auto frame_s = [&](std::size_t i) { return first_s + static_cast<double>(i) * step_s; };
   StatusBoard board;
   PticCounter ptic;
-  double next_s = log.messages.front().received_sim_s;
+  std::size_t i = 0;
+  std::size_t entries = 0;
+  const auto add = [&](MapFrame f) {
+    entries += f.vehicles.size();
+    if (entries > kMaxReplayVehicleEntries) {
+      throw std::runtime_error("replay: the log holds more than " +
+                               std::to_string(kMaxReplayVehicleEntries) +
+                               " vehicle entries over its frames; try a larger frame step");
+    }
+    ptic.count(f);
+    frames.push_back(std::move(f));
+  };
   for (const LoggedMessage& m : log.messages) {
-    while (m.received_sim_s >= next_s) {
-      MapFrame f = make_frame(board, next_s, stale_s);
-      ptic.count(f);
-      frames.push_back(std::move(f));
-      next_s += step_s;
+    while (i < kMaxReplayFrames && m.received_sim_s >= frame_s(i)) {
+      add(make_frame(board, frame_s(i), stale_s));
+      ++i;
     }
     board.update(m.message);
   }
-  MapFrame last = make_frame(board, next_s, stale_s);
-  ptic.count(last);
-  frames.push_back(std::move(last));
+  add(make_frame(board, frame_s(i), stale_s));
   return frames;
 }
 

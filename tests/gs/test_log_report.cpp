@@ -151,6 +151,23 @@ TEST(LogReport, ALogSpanningMoreThanAnyRunIsRefused) {
   }
 }
 
+// Stamps too large for the sample period's bits (t + 0.5 == t) sample once and end, not loop
+// for ever (a fuzzed log found that); a chain naming a vehicle twice is no convoy's chain.
+TEST(LogReport, HugeStampsSampleOnceAndAChainNamingAVehicleTwiceIsPassedOver) {
+  FleetLog log;
+  log.header = header(1);
+  add(log, report("a", 0.0, 0.0, kHeading_deg, kSpeed_mps, 1.7e38), 1.0);
+  const metrics::RunResult r = report_from_log(log);
+  ASSERT_EQ(r.tracks.size(), 1u);
+  EXPECT_EQ(r.tracks[0].samples.size(), 1u);
+
+  FleetLog twice = straight_run({"a", "b"}, {0.0, kRd_m}, 2);
+  add(twice, convoy_task(20, kT0_s + 1.0, {"a", "b", "a"}), kT0_s + 1.0);
+  const metrics::RunResult t = report_from_log(twice);
+  EXPECT_EQ(t.chain, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(t.tracks.size(), 2u);
+}
+
 TEST(LogReport, LongestConvoyChainGivesTheOrderAndTheTracks) {
   const metrics::RunResult r =
       report_from_log(straight_run({"a", "b", "c"}, {0.0, kRd_m, 2.0 * kRd_m}, 3));

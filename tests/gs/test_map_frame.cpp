@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <string>
 
 #include "convoy/gs/map_frame.h"
 
@@ -98,6 +99,32 @@ TEST(MapFrame, ReplayMakesAFrameEveryStepWithThePticSoFar) {
   EXPECT_DOUBLE_EQ(*frames[4].ptic, 1.0);
   EXPECT_THROW(replay_frames(log, 0.0, 5.0), std::invalid_argument);
   EXPECT_TRUE(replay_frames(FleetLog{}, 0.5, 5.0).empty());
+}
+
+// A hostile log: receive times too large for the step's bits (t + step == t), a span of more
+// frames, or more vehicle entries than any run are refused, not made until memory ends.
+TEST(MapFrame, ReplayIsBoundedOnHostileReceiveTimes) {
+  FleetLog huge;
+  huge.messages.push_back({1.7e38, report("abe", 1.0, 2.0, 0.3)});
+  huge.messages.push_back({1.7e38, report("abe", 2.0, 2.0, 0.4)});
+  EXPECT_THROW(replay_frames(huge, 0.5, 5.0), std::runtime_error);
+
+  FleetLog wide;
+  wide.messages.push_back({0.0, report("abe", 1.0, 2.0, 0.0)});
+  wide.messages.push_back({1e12, report("abe", 2.0, 2.0, 1e12)});
+  try {
+    replay_frames(wide, 0.5, 5.0);
+    FAIL() << "expected a runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 100000 frames"), std::string::npos) << e.what();
+  }
+
+  FleetLog crowded;  // 20 vehicles over 60 000 frames: 1.2 million entries
+  for (int v = 0; v < 20; ++v) {
+    crowded.messages.push_back({0.0, report("v" + std::to_string(v), 0.0, 0.0, 0.0)});
+  }
+  crowded.messages.push_back({30000.0, report("v0", 0.0, 0.0, 30000.0)});
+  EXPECT_THROW(replay_frames(crowded, 0.5, 5.0), std::runtime_error);
 }
 
 TEST(MapFrame, RouteComesFromTheWaypointTaskOnly) {

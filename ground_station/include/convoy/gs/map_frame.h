@@ -62,8 +62,15 @@ class PticCounter {
   std::size_t all_in_ = 0;
 };
 
+/// The most frames a replay makes (13.9 h of a run at the default 0.5 s step) and the most
+/// vehicle entries over all its frames (6.9 h of twenty vehicles at 0.5 s, about 0.25 GB).
+inline constexpr std::size_t kMaxReplayFrames = 100000;
+inline constexpr std::size_t kMaxReplayVehicleEntries = 1000000;
+
 /// Frames every step_s of sim time over a whole fleet log (messages in the order received),
-/// PTIC counted as the live server counts it. Throws std::invalid_argument for step_s <= 0.
+/// PTIC counted as the live server counts it. Throws std::invalid_argument for step_s <= 0 and
+/// std::runtime_error for a log that would need more than kMaxReplayFrames frames or
+/// kMaxReplayVehicleEntries vehicle entries.
 std::vector<MapFrame> replay_frames(const FleetLog& log, double step_s, double stale_s);
 
 /// The waypoint task's route in messages (the newest), if any.
