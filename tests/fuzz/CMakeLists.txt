@@ -8,6 +8,10 @@
 # each is a replay executable (replay_main.cpp) that runs the corpus and the regressions
 # once (label "unit"), so the crashes stay fixed under GCC and the sanitizer build.
 set(CONVOY_FUZZ_SECONDS 30 CACHE STRING "wall seconds each fuzz target runs under ctest")
+# A fixed seed, so that a run on a clean clone (CI's) mutates the same way as the one before
+# it: what it finds can be found again. 0 lets libFuzzer seed itself from the clock (for a
+# longer campaign that looks further than the last one did).
+set(CONVOY_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed for the ctest fuzz runs; 0 = from the clock")
 
 set(fuzz_mission_loader_libs convoy_mission)
 set(fuzz_scenario_loader_libs convoy_network_scenario convoy_common)
@@ -34,7 +38,7 @@ foreach(target mission_loader scenario_loader fleet_log wire qos_loader)
       list(APPEND seeds ${regressions})
     endif()
     add_test(NAME ${name}
-             COMMAND ${name} -max_total_time=${CONVOY_FUZZ_SECONDS} -timeout=10
+             COMMAND ${name} -max_total_time=${CONVOY_FUZZ_SECONDS} -seed=${CONVOY_FUZZ_SEED} -timeout=10
                      -rss_limit_mb=2048 -max_len=${max_len} -print_final_stats=1
                      -artifact_prefix=${work}/crashes/ ${work}/corpus ${seeds})
     set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300)
