@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> commands;
   std::vector<std::string> kills;
   std::string scenario_path;
+  double peaks_from = -1.0;
   app.add_option("--mission", mission_path, "mission file (protobuf text format)")
       ->capture_default_str();
   app.add_option("--policy", policy, "baseline, pd, pd_psc or all")
@@ -78,6 +79,10 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_path,
                  "network scenario (missions/network/*.pbtxt) applied to the in-memory bus; "
                  "prints how long the convoy took to come back after each cut");
+  app.add_option("--peaks-from", peaks_from,
+                 "also print each follower's max |r_e| and the string stability ratio from sim "
+                 "second S on (how a disturbance then spreads, e.g. after --command halt@S:LEADER)")
+      ->check(CLI::Range(0.0, 1e9));
   app.add_flag("--json", json, "print one JSON object on stdout instead of tables");
   app.add_option("--out", out_dir,
                  "directory for CSV time series (tracks, range errors, every vehicle's "
@@ -162,9 +167,17 @@ int main(int argc, char** argv) {
       if (json) {
         nlohmann::json run = convoy::metrics::run_to_json(r);
         if (options.network) run["rejoins"] = rejoins;
+        if (peaks_from >= 0.0) {
+          run["peaks_from"] = convoy::metrics::window_peaks_to_json(
+              convoy::metrics::range_error_peaks_from(r.metrics, peaks_from));
+        }
         runs.push_back(std::move(run));
       } else {
         convoy::metrics::print_run_table(r);
+        if (peaks_from >= 0.0) {
+          convoy::metrics::print_window_peaks(
+              convoy::metrics::range_error_peaks_from(r.metrics, peaks_from));
+        }
         for (const convoy::runner::Rejoin& j : r.rejoins) {
           if (j.back_after_s) {
             std::printf("heal at %.1f s: convoy back in range %.1f s later\n", j.heal_s,

@@ -190,6 +190,37 @@ TEST(ConvoyMetrics, StringStabilityOnceFormedLeavesTheJoinOut) {
   EXPECT_NEAR(m.followers[1].formed_string_stability_ratio, 0.5, 1e-9);
 }
 
+// A dip from t = 20 s: follower 1 drops 3 m back for five samples, follower 2 closes 1.5 m
+// on it meanwhile; before that, follower 2 joined 20 m late. Peaks from 20 s on see only the
+// dip (ratio 0.5); from 0 they see the join too.
+TEST(ConvoyMetrics, PeaksFromATimeSeeOnlyWhatCameAfterIt) {
+  const auto dip = [](int i) { return i >= 20 && i < 25; };
+  const auto lag1 = [&](int i) { return dip(i) ? 3.0 : 0.0; };
+  const auto e2 = [&](int i) { return i < 10 ? 20.0 : (dip(i) ? -1.5 : 0.0); };
+  const std::vector<VehicleTrack> convoy = {
+      east_track("lead", 40, [](int i) { return i; }),
+      east_track("f1", 40, [&](int i) { return i - 7.0 - lag1(i); }),
+      east_track("f2", 40, [&](int i) { return i - 14.0 - lag1(i) - e2(i); })};
+  const ConvoyMetrics m = compute_convoy_metrics(convoy, {});
+
+  const WindowPeaks after = range_error_peaks_from(m, 20.0);
+  EXPECT_EQ(after.from_s, 20.0);
+  ASSERT_EQ(after.max_abs_range_error_m.size(), 2u);
+  EXPECT_NEAR(after.max_abs_range_error_m[0], 3.0, 1e-9);
+  EXPECT_NEAR(after.max_abs_range_error_m[1], 1.5, 1e-9);
+  EXPECT_EQ(after.string_stability_ratio[0], 1.0);
+  EXPECT_NEAR(after.string_stability_ratio[1], 0.5, 1e-9);
+
+  const WindowPeaks whole = range_error_peaks_from(m, 0.0);
+  EXPECT_NEAR(whole.max_abs_range_error_m[1], 20.0, 1e-9);
+  EXPECT_NEAR(whole.string_stability_ratio[1], 20.0 / 3.0, 1e-9);
+
+  // Nothing sampled after the window's start: no peak, nothing amplified.
+  const WindowPeaks none = range_error_peaks_from(m, 1000.0);
+  EXPECT_EQ(none.max_abs_range_error_m, (std::vector<double>{0.0, 0.0}));
+  EXPECT_EQ(none.string_stability_ratio, (std::vector<double>{1.0, 1.0}));
+}
+
 TEST(ConvoyMetrics, InRangePartOfTheTime) {
   // Follower 1 lags 6 m over the last quarter, follower 2 lags 5 m over the first half.
   const int n = 20;

@@ -42,6 +42,20 @@ grep -q '^110.00,eve,follower,[a-z]*,1,' "$tmp/cmd_dir/decisions_pd.csv" || fail
 grep -q '^110.00,cal,leader,leading,0,' "$tmp/cmd_dir/decisions_pd.csv" || fail "cal halted at 110 s"
 grep -q '^140.00,eve,follower,[a-z]*,0,' "$tmp/cmd_dir/decisions_pd.csv" || fail "eve still halted at 140 s"
 
+# --peaks-from: each follower's max |r_e| and string ratio from a sim time on, as two text
+# lines and in the JSON (here after a halt of the whole fleet on the straight-leg mission).
+"$bench" --mission "$src/missions/straight_leg.pbtxt" --policy pd_psc --command halt@400 \
+  --command resume@405 --peaks-from 400 > "$tmp/peaks.txt" 2> "$tmp/peaks_err" \
+  || fail "--peaks-from run failed: $(cat "$tmp/peaks_err")"
+grep -Eq '^from 400.0 s on: max \|r_e\| \(m\)( +[0-9.]+){4}$' "$tmp/peaks.txt" \
+  || fail "no peaks line: $(grep -A1 '^from' "$tmp/peaks.txt")"
+grep -Eq '^string stability ratio +1.00( [0-9.]+){3}   worst [0-9.]+ at k = [1-4]$' "$tmp/peaks.txt" \
+  || fail "no ratio line: $(grep -A1 '^from' "$tmp/peaks.txt")"
+"$bench" --mission "$src/missions/straight_leg.pbtxt" --policy pd_psc --command halt@400 \
+  --command resume@405 --peaks-from 400 --json > "$tmp/peaks.json"
+/usr/bin/python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["runs"][0]["peaks_from"]; assert p["from_s"] == 400.0 and len(p["max_abs_range_error_m"]) == 4 and p["string_stability_ratio"][0] == 1.0 and p["max_abs_range_error_m"][0] > 0' "$tmp/peaks.json" \
+  || fail "peaks_from not in the JSON"
+
 # --scenario: a network scenario on the in-memory bus; the rejoin after each heal is printed
 # and in the JSON.
 "$bench" --mission "$src/missions/stress_circuit.pbtxt" --policy pd_psc --laps 1 \
@@ -65,6 +79,7 @@ expect_error '--command = "stop@3": unknown command "stop"' --command stop@3
 expect_error '--command = "halt@x": time "x"' --command halt@x
 expect_error '--command = "halt@3:a b": vehicle' --command "halt@3:a b"
 expect_error "--loss" --loss 2
+expect_error "--peaks-from" --peaks-from=-1
 expect_error "missing.pbtxt: cannot open" --mission "$tmp/missing.pbtxt"
 printf 'vehicle { name: "a" }\nvehicle { name: "b" x_m: 5 }\ncircuit_points: "0,0:10,0"\nlaps: 0\n' > "$tmp/bad.pbtxt"
 expect_error "bad.pbtxt:4: laps = 0" --mission "$tmp/bad.pbtxt"

@@ -311,4 +311,23 @@ ConvoyMetrics compute_convoy_metrics(const std::vector<VehicleTrack>& convoy_ord
   return out;
 }
 
+WindowPeaks range_error_peaks_from(const ConvoyMetrics& m, double from_s) {
+  WindowPeaks out;
+  out.from_s = from_s;
+  out.max_abs_range_error_m.assign(m.series.size(), 0.0);
+  out.string_stability_ratio.assign(m.series.size(), 1.0);
+  for (std::size_t f = 0; f < m.series.size(); ++f) {
+    for (const SeriesPoint& p : m.series[f]) {
+      if (p.t_s < from_s) continue;
+      out.max_abs_range_error_m[f] =
+          std::max(out.max_abs_range_error_m[f], std::abs(p.range_error_m));
+    }
+    if (f > 0) {
+      out.string_stability_ratio[f] =
+          guarded_ratio(out.max_abs_range_error_m[f], out.max_abs_range_error_m[f - 1]);
+    }
+  }
+  return out;
+}
+
 }  // namespace convoy::metrics

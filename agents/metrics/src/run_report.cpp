@@ -113,6 +113,31 @@ void print_run_table(const RunResult& r) {
   std::fflush(stdout);
 }
 
+nlohmann::json window_peaks_to_json(const WindowPeaks& p) {
+  nlohmann::json peaks = nlohmann::json::array();
+  nlohmann::json ratios = nlohmann::json::array();
+  for (double v : p.max_abs_range_error_m) peaks.push_back(json_number(v));
+  for (double v : p.string_stability_ratio) ratios.push_back(json_number(v));
+  return {
+      {"from_s", p.from_s}, {"max_abs_range_error_m", peaks}, {"string_stability_ratio", ratios}};
+}
+
+void print_window_peaks(const WindowPeaks& p) {
+  fmt::print("from {:.1f} s on: max |r_e| (m) ", p.from_s);
+  for (double v : p.max_abs_range_error_m) fmt::print(" {:.2f}", v);
+  fmt::print("\nstring stability ratio           ");
+  std::size_t worst = 0;
+  for (std::size_t f = 0; f < p.string_stability_ratio.size(); ++f) {
+    fmt::print(" {}", cell(p.string_stability_ratio[f], false));
+    if (p.string_stability_ratio[f] > p.string_stability_ratio[worst]) worst = f;
+  }
+  if (!p.string_stability_ratio.empty()) {
+    fmt::print("   worst {} at k = {}", cell(p.string_stability_ratio[worst], false), worst + 1);
+  }
+  fmt::print("\n\n");
+  std::fflush(stdout);
+}
+
 void write_run_csv(const std::filesystem::path& dir, const RunResult& r) {
   const std::string policy = behaviours::to_string(r.policy);
   {

@@ -131,6 +131,17 @@ struct ConvoyMetrics {
   std::vector<double> times_s;                   ///< per sample
 };
 
+/// Each follower's max |r_e| over the samples at or after from_s, and the string stability
+/// ratio of those peaks (k over k-1; 1 for k = 1; zero denominators as in the header): how a
+/// disturbance from that time on spreads down the convoy, e.g. the leader halted by a ground
+/// command. A window with no sample gives peaks 0 and ratios 1.
+struct WindowPeaks {
+  double from_s = 0.0;
+  std::vector<double> max_abs_range_error_m;   ///< [k-1]: follower k
+  std::vector<double> string_stability_ratio;  ///< [k-1]: follower k
+};
+WindowPeaks range_error_peaks_from(const ConvoyMetrics& metrics, double from_s);
+
 /// From t_s on, the convoy runs in `order` (indices into the tracks; order[0] leads), e.g.
 /// after a vehicle cut off from the network rejoined at the tail, or a follower took over the
 /// route from a lost leader. Position k is then measured against whoever is at k-1 in that

@@ -22,6 +22,13 @@ nlohmann::json run_to_json(const RunResult& run);
 /// v as a JSON number, or null when it is not finite (JSON has no inf or nan).
 nlohmann::json json_number(double v);
 
+/// WindowPeaks as JSON: {"from_s", "max_abs_range_error_m": [...], "string_stability_ratio":
+/// [...]}, follower k at index k-1 (an infinite ratio is null).
+nlohmann::json window_peaks_to_json(const WindowPeaks& peaks);
+
+/// WindowPeaks as two lines on stdout, with the worst ratio and where it is.
+void print_window_peaks(const WindowPeaks& peaks);
+
 /// Table I for one run, on stdout.
 void print_run_table(const RunResult& run);
 
