@@ -66,7 +66,7 @@ target_link_libraries(convoy_agent_params PUBLIC convoy_behaviour_params convoy_
 convoy_warnings(convoy_agent_params)
 
 # One vehicle's autonomy behind ports: helm + behaviours + auctions + frontseat.
-add_library(convoy_agent agent/src/agent.cpp agent/src/avoidance_exemptions.cpp)
+add_library(convoy_agent agent/src/agent.cpp)
 target_include_directories(convoy_agent PUBLIC agent/include)
 target_link_libraries(convoy_agent PUBLIC convoy_agent_params convoy_behaviours convoy_auction
                                           convoy_fleet convoy_frontseat convoy_helm convoy_common)

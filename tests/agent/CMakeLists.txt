@@ -1,2 +1,1 @@
 convoy_test(test_agent test_agent.cpp convoy_agent)
-convoy_test(test_avoidance_exemptions test_avoidance_exemptions.cpp convoy_agent)

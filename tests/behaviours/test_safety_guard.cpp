@@ -267,30 +267,6 @@ TEST(SafetyGuard, StandsOnForAHullThatGivesWayFromAbaftTheBeam) {
   EXPECT_TRUE(close.slowed || close.turned);
 }
 
-TEST(SafetyGuard, DoesNotStandOnForAGiveWayHullSlowerThanCreepSpeed) {
-  // A hull abaft the port beam, 2.7 m off, edging east across our stern: a hull that does not
-  // give way is turned from; one that gives way at creep speed or more keeps clear itself, but
-  // one slower than that (held back by its own guard) cannot, and is turned from as any other.
-  SafetyGuardParams p = close_quarters();
-  p.stand_on_clear_distance_m = 2.0;
-  const auto hull = [](double speed_mps, bool gives_way) {
-    Contact c = contact(-2.5, -1.0, 90.0, speed_mps);
-    c.gives_way = gives_way;
-    return c;
-  };
-  const GuardResult other = guard_motion(p, 0.0, own(0.0, 0.2), 0.0, 1.0, {hull(0.19, false)});
-  ASSERT_TRUE(other.turned);
-  const GuardResult held = guard_motion(p, 0.0, own(0.0, 0.2), 0.0, 1.0, {hull(0.19, true)});
-  EXPECT_EQ(held.turned, other.turned);
-  EXPECT_EQ(held.slowed, other.slowed);
-  EXPECT_DOUBLE_EQ(held.course_deg, other.course_deg);
-  // At creep speed it keeps clear itself: we stand on.
-  const GuardResult moving =
-      guard_motion(p, 0.0, own(0.0, 0.2), 0.0, 1.0, {hull(p.creep_speed_mps, true)});
-  EXPECT_FALSE(moving.turned);
-  EXPECT_FALSE(moving.slowed);
-}
-
 TEST(SafetyGuard, SaysWhetherAHullHeardOrOnlyAPossibleStopIsInTheWay) {
   const SafetyGuardParams p;
   const GuardResult clear = guard_motion(p, 0.0, own(0.0, 1.0), 0.0, 1.0, {contact(10.0, 8.0)});

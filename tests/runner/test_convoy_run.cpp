@@ -356,9 +356,8 @@ TEST(ConvoyRun, PartitionScenariosCutTheLinksAndTheConvoyComesBack) {
   };
   // One cut time each, so the floors sit above a chaotic spread: scripts/regroup_matrix.py
   // gives the split a median of 35 s over 16 cut times and winds (44.5 s with the 2 m guard),
-  // but this cell 61.5 s (49.5 s). With a settled column left to the convoy (2026-12-24) the
-  // middle vehicle's median is 21.5 s and its worst 37.5 s over those 16, this cell 39 s.
-  for (const Case& c : {Case{"missions/network/partition_follower.pbtxt", 42.0},
+  // but this cell 61.5 s (49.5 s).
+  for (const Case& c : {Case{"missions/network/partition_follower.pbtxt", 36.0},
                         Case{"missions/network/partition_leader.pbtxt", 25.0},
                         Case{"missions/network/split_2_3.pbtxt", 70.0}}) {
     SCOPED_TRACE(c.file);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "convoy/agent/avoidance_exemptions.h"
 #include "convoy/common/angles.h"
 #include "convoy/common/validation.h"
 
@@ -525,23 +524,22 @@ frontseat::ThrusterPair Agent::tick(double now_s, const NavInput& nav) {
   // from its convoy so gives it the trail it drove meanwhile when the two merge again.
   convoy_pd_->set_follower(auction_.follower().value_or(std::string()));
   baseline_->set_follower(convoy_pd_->follower());
-  // Collision avoidance leaves the convoy law to space this vehicle from its target, the
-  // vehicle behind to keep off it, and, once on the trail, a column in line with it to the
-  // convoy and the guard (avoidance_exemptions.h). A follower ahead of us or alongside (the
-  // convoy still forming) is avoided like anyone else.
-  ExemptionContext exempt;
-  exempt.x_m = nav.x_m;
-  exempt.y_m = nav.y_m;
-  exempt.heading_deg = nav.heading_deg;
-  exempt.chain = auction_.chain();
-  exempt.self = params_.name;
-  exempt.target = convoy_pd_->target();
-  exempt.follower = convoy_pd_->follower();
-  exempt.on_trail =
-      convoy_pd_->role() == behaviours::ConvoyRole::kLeader || convoy_pd_->follow_state().joined;
-  exempt.min_range_m = params_.collision_avoidance.min_util_cpa_m;
-  exempt.leave_column = params_.collision_avoidance.leave_column_to_convoy;
-  std::vector<std::string> neighbours = avoidance_exemptions(exempt, contacts_);
+  // Collision avoidance leaves the convoy law to space this vehicle from its target, and from
+  // its follower while that one is astern and not already close (the vehicle behind keeps the
+  // distance). A follower ahead of us or alongside (the convoy still forming) is avoided like
+  // anyone else.
+  std::vector<std::string> neighbours;
+  if (!convoy_pd_->target().empty()) neighbours.push_back(convoy_pd_->target());
+  const auto follower_it = contacts_.find(convoy_pd_->follower());
+  if (follower_it != contacts_.end()) {
+    const helm::Contact& f = follower_it->second;
+    const double off_deg =
+        wrap_deg_180(bearing_deg(f.x_m - nav.x_m, f.y_m - nav.y_m) - nav.heading_deg);
+    const double range_m = std::hypot(f.x_m - nav.x_m, f.y_m - nav.y_m);
+    if (std::abs(off_deg) > 90.0 && range_m > params_.collision_avoidance.min_util_cpa_m) {
+      neighbours.push_back(f.name);
+    }
+  }
   // Docking: close to home, hulls already holding still (at homes near ours) are left to the
   // blocked-ahead stop; avoiding them by CPA would keep this vehicle circling its own home.
   if (approaching_ && now_s >= docking_off_until_s_) {

@@ -250,11 +250,9 @@ GuardResult guard_motion(const SafetyGuardParams& params, double now_s, const he
     if (range > reach_m + (top_speed + speed) * params.horizon_s) continue;
     double scale = 1.0;
     if (c.unseen) scale = std::min(scale, params.unseen_clear_distance_m / params.clear_distance_m);
-    // Abaft the beam: one coming up from behind; one ahead is kept clear of as any other. So is
-    // one slower than creep speed: held back or stopped, it can no longer keep clear itself.
+    // Abaft the beam: one coming up from behind; one ahead is kept clear of as any other.
     const double bearing_deg = rad_to_deg(std::atan2(x - nav.x_m, y - nav.y_m));
-    if (c.gives_way && speed >= params.creep_speed_mps &&
-        std::abs(wrap_deg_180(bearing_deg - nav.heading_deg)) > 90.0) {
+    if (c.gives_way && std::abs(wrap_deg_180(bearing_deg - nav.heading_deg)) > 90.0) {
       scale = std::min(scale, params.stand_on_clear_distance_m / params.clear_distance_m);
     }
     Moving m{x, y, range, c.unseen, scale, {}};

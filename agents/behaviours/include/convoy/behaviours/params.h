@@ -230,10 +230,6 @@ struct CollisionAvoidanceParams {
   double turn_rate_degps = 0.0;
   double contact_timeout_s = 5.0;  ///< contacts with older reports are ignored
   double priority = 200.0;
-  /// Once on the trail, chain members in line with this vehicle in chain order are left to the
-  /// convoy law and the safety guard (convoy/agent/avoidance_exemptions.h); false: only its
-  /// target and its follower astern are. Read by the agent, which composes the exemptions.
-  bool leave_column_to_convoy = true;
   template <class S, class V>
   static void fields(S& s, V&& v) {
     v("outer_range_m", s.outer_range_m, positive());
@@ -246,7 +242,6 @@ struct CollisionAvoidanceParams {
     v("turn_rate_degps", s.turn_rate_degps, in_range(0.0, 360.0));
     v("contact_timeout_s", s.contact_timeout_s, positive());
     v("priority", s.priority, positive());
-    v("leave_column_to_convoy", s.leave_column_to_convoy);
   }
   void validate(const std::string& prefix = "collision_avoidance") const;
 };
@@ -306,8 +301,7 @@ struct SafetyGuardParams {
   /// A contact that gives way to this vehicle (helm::Contact::gives_way: behind it in the
   /// convoy's chain) and is abaft the beam keeps clear itself; this vehicle stands on and steps
   /// in only for a close call: the distances scaled as for an unseen contact, to
-  /// stand_on_clear_distance_m. Not while it is slower than creep_speed_mps (held back or
-  /// stopped, it cannot keep clear): then it is kept clear of as any other.
+  /// stand_on_clear_distance_m.
   /// (Turning onto the trail in the start cluster, a vehicle held back for its own joining
   /// follower fell 10 m further behind.)
   double stand_on_clear_distance_m = 2.0;
